@@ -1,0 +1,13 @@
+# libecc: everything that computes. Sources are found by folder (engine/<area>/*.cpp);
+# a new file in an existing folder needs no edit here.
+file(GLOB_RECURSE ECC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER ECC_SOURCES EXCLUDE REGEX "/app/main\\.cpp$")
+
+add_library(ecc STATIC ${ECC_SOURCES})
+target_include_directories(ecc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(ecc PUBLIC ECC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(ecc
+    PUBLIC Eigen3::Eigen xsimd TBB::tbb fmt::fmt spdlog::spdlog tomlplusplus::tomlplusplus
+           nlohmann_json::nlohmann_json
+           CLI11::CLI11
+    PRIVATE ecc_options)
