@@ -1,5 +1,104 @@
 #include "app/command_line.hpp"
 
+#include <cstdio>
+#include <exception>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/case_registry.hpp"
+#include "app/run_driver.hpp"
+#include "core/error.hpp"
+
 namespace ecc {
-int run_command_line(int, char**) { return 0; }
+
+namespace {
+
+void list_cases() {
+    const auto& registry = CaseRegistry::instance();
+    fmt::print("Built-in cases (ecc_engine --case NAME):\n");
+    for (const auto& c : registry.cases()) {
+        fmt::print("  {:<24} {}\n", c.name, c.description);
+    }
+    if (!registry.planned().empty()) {
+        fmt::print("\nSpecified, not yet built:\n");
+        for (const auto& c : registry.planned()) {
+            fmt::print("  {:<24} {} (waits for: {})\n", c.name, c.description, c.waits_for);
+        }
+    }
+}
+
+void report_error(std::string_view message) {
+    fmt::print(stderr, "ecc_engine: error: {}\n", message);
+}
+
+} // namespace
+
+int run_command_line(int argc, char** argv) {
+    CLI::App app{"ecc_engine: SPH simulation of fresh fibre-reinforced ECC in the tests and "
+                 "castings concrete engineers run.",
+                 "ecc_engine"};
+    app.set_version_flag("--version", fmt::format("ecc_engine {}", ECC_VERSION));
+
+    RunRequest request;
+    request.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    bool list = false;
+    std::string config_file, out_dir;
+    std::int64_t seed = 0;
+
+    app.add_option("--case", request.case_name, "Built-in case to run (see --list-cases)");
+    app.add_option("--config", config_file, "TOML file overriding the case's defaults")
+        ->check(CLI::ExistingFile);
+    app.add_option("--set", request.assignments,
+                   "Override one key: --set key=value (repeatable; applied after --config)")
+        ->allow_extra_args(false);
+    app.add_option("--threads", request.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    auto* out_option =
+        app.add_option("--out", out_dir, "Output directory (default runs/<case>-<UTC timestamp>)");
+    auto* seed_option =
+        app.add_option("--seed", seed, "Random seed of the case (overrides the `seed` key)");
+    app.add_flag("--list-cases", list, "List the built-in cases and exit");
+    app.add_flag("--print-config", request.print_config_only,
+                 "Print the case's resolved configuration as TOML and exit");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e); // --help, --version
+    } catch (const CLI::ParseError& e) {
+        report_error(e.what());
+        return exit_bad_input;
+    }
+
+    if (list) {
+        list_cases();
+        return 0;
+    }
+    if (!config_file.empty()) {
+        request.config_file = config_file;
+    }
+    if (out_option->count() > 0) {
+        request.out_dir = out_dir;
+    }
+    if (seed_option->count() > 0) {
+        request.seed = seed;
+    }
+    if (request.case_name.empty() && !request.config_file) {
+        report_error("--case NAME or --config FILE is required (ecc_engine --list-cases)");
+        return exit_bad_input;
+    }
+
+    try {
+        return run_case(request);
+    } catch (const InputError& e) {
+        report_error(e.what());
+        return exit_bad_input;
+    } catch (const OutputError& e) {
+        report_error(e.what());
+        return exit_output;
+    }
+}
+
 } // namespace ecc

@@ -1,0 +1,29 @@
+#pragma once
+// The run driver: from a parsed command line to a finished run directory. It resolves
+// the case's configuration (defaults < --config file < --set), checks all of it before
+// anything is written, runs the case, and writes the resolved config and the summary.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ecc {
+
+struct RunRequest {
+    std::string case_name; // empty: taken from the config file
+    std::optional<std::filesystem::path> config_file;
+    std::vector<std::string> assignments; // --set key=value, in order
+    std::optional<std::int64_t> seed;     // --seed, overrides the `seed` key
+    std::optional<std::filesystem::path> out_dir;
+    int threads = 1;
+    bool print_config_only = false; // --print-config: show, do not run
+};
+
+// Returns the process exit status. Throws InputError / OutputError for the caller to
+// report (the caller owns the one-line message format).
+int run_case(const RunRequest& request);
+
+// The run directory when --out is not given: runs/<case>-<UTC timestamp>/.
+std::filesystem::path default_run_directory(const std::string& case_name);
+
+} // namespace ecc

@@ -1,0 +1,60 @@
+#include "io/run_summary.hpp"
+
+#include <set>
+
+#include "io/atomic_file.hpp"
+
+namespace ecc {
+
+ParticleCounts count_particles(const Particles& particles) {
+    ParticleCounts counts;
+    std::set<std::int32_t> fibres;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        switch (particles.kind[i]) {
+        case Kind::mortar:
+            ++counts.mortar;
+            break;
+        case Kind::fibre:
+            ++counts.fibre;
+            break;
+        case Kind::boundary:
+            ++counts.boundary;
+            break;
+        }
+        if (particles.fibre_id[i] != no_fibre) {
+            fibres.insert(particles.fibre_id[i]);
+        }
+    }
+    counts.fibres = fibres.size();
+    return counts;
+}
+
+nlohmann::ordered_json RunSummary::to_json() const {
+    nlohmann::ordered_json j;
+    j["case"] = case_name;
+    j["engine_version"] = ECC_VERSION;
+    j["dimension"] = dimension;
+    j["particles"] = {{"mortar", particles.mortar},
+                      {"fibre", particles.fibre},
+                      {"boundary", particles.boundary},
+                      {"fibres", particles.fibres}};
+    j["dx"] = dx;
+    j["h"] = h;
+    j["steps"] = steps;
+    j["simulated_time_s"] = simulated_time_s;
+    j["wall_time_s"] = wall_time_s;
+    j["threads"] = threads;
+    j["particle_steps_per_s"] = particle_steps_per_s;
+    j["status"] = status;
+    j["indices"] = nlohmann::ordered_json::object();
+    for (const auto& [name, value] : indices) {
+        j["indices"][name] = value;
+    }
+    return j;
+}
+
+void RunSummary::write(const std::filesystem::path& path) const {
+    write_file_atomically(path, to_json().dump(2) + "\n");
+}
+
+} // namespace ecc
