@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app/bridging_command.hpp"
 #include "app/case_registry.hpp"
 #include "app/run_driver.hpp"
 #include "core/error.hpp"
@@ -63,6 +64,23 @@ int run_command_line(int argc, char** argv) {
     app.add_flag("--print-config", request.print_config_only,
                  "Print the case's resolved configuration as TOML and exit");
 
+    BridgingCommandOptions bridging;
+    std::string angles = "0:90", bridging_out;
+    std::optional<double> tau0, g_d, snubbing, slip_hardening;
+    CLI::App* bridging_command = app.add_subcommand(
+        "bridging", "The fibre-bridging law sigma(delta) of a random fibre population");
+    bridging_command->add_option("--vf", bridging.vf, "Fibre volume fraction (default 0.02)");
+    bridging_command->add_option("--angles", angles, "Fibre angle range MIN:MAX, degrees (0:90)");
+    bridging_command->add_option("--dist", bridging.dist,
+                                 "Angle density: uniform (default) or sin");
+    bridging_command->add_option("--out", bridging_out,
+                                 "Output directory (default runs/bridging-<UTC timestamp>)");
+    bridging_command->add_option("--tau0", tau0, "Frictional bond tau_0, Pa (default: table)");
+    bridging_command->add_option("--gd", g_d, "Chemical bond G_d, J/m^2 (default: table)");
+    bridging_command->add_option("--snubbing", snubbing, "Snubbing coefficient f (default: table)");
+    bridging_command->add_option("--slip-hardening", slip_hardening,
+                                 "Slip-hardening coefficient beta (default: table)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -72,6 +90,26 @@ int run_command_line(int argc, char** argv) {
         return exit_bad_input;
     }
 
+    if (bridging_command->parsed()) {
+        try {
+            const AngleRangeDeg range = parse_angle_range(angles);
+            bridging.theta_min_deg = range.min;
+            bridging.theta_max_deg = range.max;
+            bridging.out_dir = bridging_out.empty() ? default_run_directory("bridging")
+                                                    : std::filesystem::path(bridging_out);
+            bridging.tau0_Pa = tau0;
+            bridging.G_d_J_per_m2 = g_d;
+            bridging.snubbing = snubbing;
+            bridging.slip_hardening = slip_hardening;
+            return run_bridging_command(bridging);
+        } catch (const InputError& e) {
+            report_error(e.what());
+            return exit_bad_input;
+        } catch (const OutputError& e) {
+            report_error(e.what());
+            return exit_output;
+        }
+    }
     if (list) {
         list_cases();
         return 0;

@@ -1,0 +1,24 @@
+#pragma once
+// A frozen specimen as the sections analysis sees it (bridging.md section 1): fibres as
+// chains of particle positions, and the specimen box. Independent of the SPH solver.
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace ecc::analysis {
+
+struct FibreChain {
+    std::vector<Eigen::Vector3d> points; // particle positions along the fibre, in link order
+    double initial_length = 0.0;         // the fibre's length when it was made straight [m]
+};
+
+// x is the specimen's long (load) axis, z is vertical.
+struct SpecimenBox {
+    Eigen::Vector3d lo = Eigen::Vector3d::Zero();
+    Eigen::Vector3d hi = Eigen::Vector3d::Zero();
+
+    double cross_section_area() const { return (hi.y() - lo.y()) * (hi.z() - lo.z()); }
+    double volume() const { return (hi.x() - lo.x()) * cross_section_area(); }
+};
+
+} // namespace ecc::analysis
