@@ -31,6 +31,7 @@ ParticleIndex Particles::add(Kind k, std::span<const Real> position, Real densit
     mass.push_back(particle_mass);
     kind.push_back(k);
     fibre_id.push_back(fibre);
+    id.push_back(index);
     for (auto& e : extra_) {
         e.values.push_back(0);
     }
@@ -39,13 +40,26 @@ ParticleIndex Particles::add(Kind k, std::span<const Real> position, Real densit
 
 namespace {
 
+// The array each field is gathered into, one per element type and calling thread, kept
+// between calls: a fresh array per field costs a zero fill and page faults on every
+// re-sort (they were ~60 % of a 1e6-particle neighbour build). After the gather the field
+// and the scratch swap buffers, so the scratch keeps one buffer of the field size.
+template <class T>
+AlignedVector<T>& permute_scratch() {
+    thread_local AlignedVector<T> scratch;
+    return scratch;
+}
+
 template <class T>
 void permute(AlignedVector<T>& field, std::span<const ParticleIndex> order) {
-    AlignedVector<T> moved(field.size());
+    AlignedVector<T>& moved = permute_scratch<T>();
+    moved.resize(field.size());
+    const T* from = field.data();
+    T* to = moved.data();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 4096),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
+                      [=](const tbb::blocked_range<std::size_t>& r) {
                           for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                              moved[i] = field[order[i]];
+                              to[i] = from[order[i]];
                           }
                       });
     field.swap(moved);
@@ -60,10 +74,16 @@ void Particles::reorder(std::span<const ParticleIndex> order) {
     }
     for_each_field([order](auto& a) { permute(a, order); });
 
-    std::vector<ParticleIndex> new_index(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        new_index[order[i]] = static_cast<ParticleIndex>(i);
+    if (links.empty()) {
+        return;
     }
+    std::vector<ParticleIndex> new_index(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                              new_index[order[i]] = static_cast<ParticleIndex>(i);
+                          }
+                      });
     links.remap(new_index);
 }
 

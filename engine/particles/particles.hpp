@@ -57,6 +57,7 @@ public:
         f(mass);
         f(kind);
         f(fibre_id);
+        f(id);
         for (auto& e : extra_) {
             f(e.values);
         }
@@ -70,6 +71,7 @@ public:
     AlignedVector<Real> mass; // kg
     AlignedVector<Kind> kind;
     AlignedVector<std::int32_t> fibre_id; // no_fibre unless kind == Kind::fibre
+    AlignedVector<ParticleIndex> id;      // the index the particle was added at: stable
     FibreLinks links;
 
 private:
