@@ -12,6 +12,7 @@
 #include "bridging/population.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/plots.hpp"
 
 namespace ecc {
 
@@ -132,6 +133,7 @@ int run_bridging_command(const BridgingCommandOptions& opts) {
     create_output_directory(opts.out_dir);
     write_file_atomically(opts.out_dir / "bridging_curve.csv", csv);
     write_file_atomically(opts.out_dir / "summary.json", summary.dump(2) + "\n");
+    draw_plots("plot_bridging.py", opts.out_dir); // bridging_curve.png
     return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app/analyse_command.hpp"
 #include "app/bridging_command.hpp"
 #include "app/case_registry.hpp"
 #include "app/run_driver.hpp"
@@ -81,6 +82,27 @@ int run_command_line(int argc, char** argv) {
     bridging_command->add_option("--slip-hardening", slip_hardening,
                                  "Slip-hardening coefficient beta (default: table)");
 
+    AnalyseCommandOptions analyse;
+    std::string analyse_run_dir, analyse_box, analyse_out;
+    CLI::App* analyse_command = app.add_subcommand(
+        "analyse", "Sections analysis of a run's last snapshot: fibre orientation, counts and "
+                   "bridging strength per section");
+    analyse_command->add_option("RUN_DIR", analyse_run_dir, "Run directory (with snapshots.pvd)")
+        ->required();
+    auto* box_option = analyse_command->add_option(
+        "--box", analyse_box,
+        "Specimen box xmin:xmax,ymin:ymax,zmin:zmax, m (required for now: the casting cases "
+        "will pass their mould box directly later)");
+    analyse_command->add_option("--fibre-length", analyse.fibre_length,
+                                "Initial (straight) length of the simulated fibres, m (0.012)");
+    analyse_command->add_option("--vf", analyse.vf, "Fibre volume fraction (default 0.02)");
+    analyse_command->add_option("--section-spacing", analyse.section_spacing,
+                                "Spacing s_x of the vertical sections, m (default 0.002)");
+    analyse_command->add_option("--layer-spacing", analyse.layer_spacing,
+                                "Spacing s_z of the horizontal layers, m (default 0.004)");
+    analyse_command->add_option("--out", analyse_out,
+                                "Output directory (default RUN_DIR/analysis)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -102,6 +124,22 @@ int run_command_line(int argc, char** argv) {
             bridging.snubbing = snubbing;
             bridging.slip_hardening = slip_hardening;
             return run_bridging_command(bridging);
+        } catch (const InputError& e) {
+            report_error(e.what());
+            return exit_bad_input;
+        } catch (const OutputError& e) {
+            report_error(e.what());
+            return exit_output;
+        }
+    }
+    if (analyse_command->parsed()) {
+        try {
+            analyse.run_dir = analyse_run_dir;
+            if (box_option->count() > 0) {
+                analyse.box = parse_specimen_box(analyse_box);
+            }
+            analyse.out_dir = analyse_out;
+            return run_analyse_command(analyse);
         } catch (const InputError& e) {
             report_error(e.what());
             return exit_bad_input;

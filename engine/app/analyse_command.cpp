@@ -1,0 +1,167 @@
+#include "app/analyse_command.hpp"
+
+#include <charconv>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "analysis/sections.hpp"
+#include "analysis/sections_report.hpp"
+#include "bridging/material.hpp"
+#include "core/error.hpp"
+#include "io/plots.hpp"
+#include "io/vtu_reader.hpp"
+
+namespace ecc {
+
+namespace {
+
+[[noreturn]] void bad_box(std::string_view whole) {
+    throw InputError(
+        fmt::format("--box: '{}' is not xmin:xmax,ymin:ymax,zmin:zmax in metres", whole));
+}
+
+double parse_metres(std::string_view text, std::string_view whole) {
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc{} || end != text.data() + text.size()) {
+        bad_box(whole);
+    }
+    return value;
+}
+
+void check_options(const AnalyseCommandOptions& opts) {
+    if (!opts.box) {
+        throw InputError("--box: the specimen box xmin:xmax,ymin:ymax,zmin:zmax is required");
+    }
+    const analysis::SpecimenBox& box = *opts.box;
+    for (int d = 0; d < 3; ++d) {
+        if (!(box.lo[d] < box.hi[d])) {
+            throw InputError(fmt::format("--box: the {} range {}:{} is empty (need min < max)",
+                                         "xyz"[d], box.lo[d], box.hi[d]));
+        }
+    }
+    if (!(opts.fibre_length > 0.0)) {
+        throw InputError(fmt::format("--fibre-length: {} is not a length > 0", opts.fibre_length));
+    }
+    if (!bridging::tabulated_interface(opts.vf)) {
+        throw InputError(
+            fmt::format("--vf: {} has no tabulated interface (0.001, 0.005, 0.02)", opts.vf));
+    }
+    if (!(opts.section_spacing > 0.0 && opts.section_spacing <= box.hi.x() - box.lo.x())) {
+        throw InputError(fmt::format("--section-spacing: {} is not in (0, box length {}]",
+                                     opts.section_spacing, box.hi.x() - box.lo.x()));
+    }
+    if (!(opts.layer_spacing > 0.0)) {
+        throw InputError(
+            fmt::format("--layer-spacing: {} is not a spacing > 0", opts.layer_spacing));
+    }
+}
+
+std::filesystem::path last_snapshot_of(const std::filesystem::path& run_dir) {
+    if (!std::filesystem::is_directory(run_dir)) {
+        throw InputError(fmt::format("RUN_DIR: '{}' is not a directory", run_dir.string()));
+    }
+    const std::filesystem::path index = run_dir / "snapshots.pvd";
+    if (!std::filesystem::is_regular_file(index)) {
+        throw InputError(
+            fmt::format("{}: no snapshot index (is RUN_DIR a run directory?)", index.string()));
+    }
+    return last_pvd_snapshot(index);
+}
+
+// One chain per polyline cell, its points in cell order (vtu_writer.hpp draws each fibre as
+// one polyline). Every point of a polyline must carry the same fibre_id, and no fibre may be
+// split over several polylines (the writer's fallback for links that are not one chain).
+std::vector<analysis::FibreChain> fibre_chains(const VtuContents& vtu, double initial_length,
+                                               const std::string& source) {
+    const VtuPointArray* ids_array = vtu.find("fibre_id");
+    const auto* ids =
+        ids_array == nullptr ? nullptr : std::get_if<std::vector<std::int32_t>>(&ids_array->values);
+    if (ids == nullptr || ids_array->components != 1) {
+        throw InputError(fmt::format("{}: no Int32 point array 'fibre_id'", source));
+    }
+    std::map<std::int32_t, std::size_t> seen; // fibre_id -> polyline cell
+    std::vector<analysis::FibreChain> chains;
+    std::int64_t begin = 0;
+    for (std::size_t cell = 0; cell < vtu.cells.types.size(); ++cell) {
+        const std::int64_t end = vtu.cells.offsets[cell];
+        if (vtu.cells.types[cell] == vtk_poly_line_cell) {
+            analysis::FibreChain chain;
+            chain.initial_length = initial_length;
+            const auto first = static_cast<std::size_t>(vtu.cells.connectivity[begin]);
+            const std::int32_t id = (*ids)[first];
+            for (std::int64_t k = begin; k < end; ++k) {
+                const auto p = static_cast<std::size_t>(vtu.cells.connectivity[k]);
+                if ((*ids)[p] != id || id < 0) {
+                    throw InputError(
+                        fmt::format("{}: polyline cell {} is not one fibre (fibre_id {} and {})",
+                                    source, cell, id, (*ids)[p]));
+                }
+                chain.points.emplace_back(vtu.points[3 * p], vtu.points[3 * p + 1],
+                                          vtu.points[3 * p + 2]);
+            }
+            if (!seen.emplace(id, cell).second) {
+                throw InputError(fmt::format(
+                    "{}: fibre {} is drawn as several polylines (its links are not one chain)",
+                    source, id));
+            }
+            chains.push_back(std::move(chain));
+        }
+        begin = end;
+    }
+    if (chains.empty()) {
+        throw InputError(fmt::format("{}: no fibres in the snapshot (no polyline cells)", source));
+    }
+    return chains;
+}
+
+} // namespace
+
+analysis::SpecimenBox parse_specimen_box(std::string_view text) {
+    analysis::SpecimenBox box;
+    std::string_view rest = text;
+    for (int d = 0; d < 3; ++d) {
+        const std::size_t comma = rest.find(',');
+        if ((d < 2) == (comma == std::string_view::npos)) {
+            bad_box(text);
+        }
+        const std::string_view range = rest.substr(0, comma);
+        const std::size_t colon = range.find(':');
+        if (colon == std::string_view::npos) {
+            bad_box(text);
+        }
+        box.lo[d] = parse_metres(range.substr(0, colon), text);
+        box.hi[d] = parse_metres(range.substr(colon + 1), text);
+        rest = d < 2 ? rest.substr(comma + 1) : std::string_view{};
+    }
+    return box;
+}
+
+int run_analyse_command(const AnalyseCommandOptions& opts) {
+    check_options(opts);
+    const std::filesystem::path snapshot = last_snapshot_of(opts.run_dir);
+    const std::vector<analysis::FibreChain> fibres =
+        fibre_chains(read_vtu(snapshot), opts.fibre_length, snapshot.string());
+
+    analysis::SectionsReportInputs inputs;
+    inputs.box = *opts.box;
+    inputs.options.section_spacing = opts.section_spacing;
+    inputs.options.layer_spacing = opts.layer_spacing;
+    inputs.options.material = bridging::yang2008_material(opts.vf);
+    inputs.source = {{"run_dir", opts.run_dir.string()},
+                     {"snapshot", snapshot.lexically_relative(opts.run_dir).generic_string()},
+                     {"initial_fibre_length_m", opts.fibre_length}};
+    const analysis::SpecimenSections result =
+        analysis::analyse_sections(fibres, inputs.box, inputs.options);
+
+    const std::filesystem::path out =
+        opts.out_dir.empty() ? opts.run_dir / "analysis" : opts.out_dir;
+    analysis::write_sections_report(out, result, inputs);
+    draw_plots("plot_sections.py", out);
+    return 0;
+}
+
+} // namespace ecc

@@ -1,0 +1,14 @@
+#pragma once
+// PNG plots of a command's CSV outputs, drawn by the matplotlib scripts in scripts/ (bridging.md
+// section 3: "plots of these (PNG)"). Plots are a convenience, the CSVs are the record: when the
+// interpreter, matplotlib or the script fails, one warning line is logged and the run goes on.
+#include <filesystem>
+#include <string_view>
+
+namespace ecc {
+
+// Runs `<python> <scripts dir>/<script> <dir>` (the interpreter and the scripts directory are
+// fixed at build time: ECC_PLOT_PYTHON, ECC_SCRIPTS_DIR). Returns whether it succeeded.
+bool draw_plots(std::string_view script, const std::filesystem::path& dir);
+
+} // namespace ecc

@@ -1,0 +1,246 @@
+// `ecc_engine analyse` end to end on synthetic run directories (a particle snapshot and its
+// snapshots.pvd written here): exact orientation factors of known straight fibres, bad input
+// refused with exit 2 and one line naming the option or path, and the PNG plots.
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "analysis/sections.hpp"
+#include "io/io_test_support.hpp"
+#include "io/particle_snapshot.hpp"
+#include "io/plots.hpp"
+#include "io/pvd_index.hpp"
+
+namespace ecc {
+namespace {
+
+constexpr double mm = 1e-3;
+constexpr double deg = std::numbers::pi / 180.0;
+constexpr const char* box_arg = "--box=0:0.02,0:0.01,0:0.01";
+
+struct Command {
+    int exit_status = -1;
+    std::string out;
+    std::string err;
+};
+
+// Runs ecc_engine with the arguments (already shell-quoted where needed).
+Command run_engine(const test::TempDir& scratch, const std::string& arguments) {
+    const std::filesystem::path out = scratch / "stdout.txt";
+    const std::filesystem::path err = scratch / "stderr.txt";
+    const std::string command =
+        fmt::format("'{}' {} >'{}' 2>'{}'", ECC_ENGINE_EXE, arguments, out.string(), err.string());
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_text(out),
+            test::read_text(err)};
+}
+
+struct Fibre {
+    double x0, z0, length, alpha; // start, length and angle to x in the x-z plane
+    int points;
+};
+
+// Mortar particles around, and each fibre a chain of fibre particles with its links.
+Particles specimen(const std::vector<Fibre>& fibres) {
+    Particles particles(3);
+    for (int k = 0; k < 4; ++k) {
+        const std::array<Real, 3> at{(2.5 + 5 * k) * mm, 5 * mm, 5 * mm};
+        particles.add(Kind::mortar, at, 2100.0, 1e-6);
+    }
+    for (std::size_t f = 0; f < fibres.size(); ++f) {
+        const Fibre& fibre = fibres[f];
+        const double step = fibre.length / (fibre.points - 1);
+        for (int k = 0; k < fibre.points; ++k) {
+            const std::array<Real, 3> at{fibre.x0 + k * step * std::cos(fibre.alpha), 4 * mm,
+                                         fibre.z0 + k * step * std::sin(fibre.alpha)};
+            const ParticleIndex i =
+                particles.add(Kind::fibre, at, 1300.0, 1e-7, static_cast<std::int32_t>(f));
+            if (k > 0) {
+                particles.links.add(i - 1, i, step);
+            }
+        }
+    }
+    return particles;
+}
+
+// The fibres as the analysis sees them, from the same particle positions.
+std::vector<analysis::FibreChain> chains_of(const Particles& particles) {
+    std::vector<analysis::FibreChain> chains;
+    for (const auto& polyline : fibre_polylines(particles)) {
+        analysis::FibreChain chain;
+        chain.initial_length = 0.012;
+        for (const ParticleIndex i : polyline) {
+            chain.points.emplace_back(particles.x[0][i], particles.x[1][i], particles.x[2][i]);
+        }
+        chains.push_back(chain);
+    }
+    return chains;
+}
+
+// A run directory: an early snapshot (every fibre along x) and the final one, indexed.
+void write_run(const std::filesystem::path& run, const Particles& final_state) {
+    std::filesystem::create_directories(run / "snapshots");
+    write_particle_snapshot(run / "snapshots/step_000000.vtu",
+                            specimen({{1 * mm, 5 * mm, 12 * mm, 0.0, 13}}));
+    write_particle_snapshot(run / "snapshots/step_000100.vtu", final_state);
+    PvdIndex index;
+    index.add(0.0, "snapshots/step_000000.vtu");
+    index.add(1.0, "snapshots/step_000100.vtu");
+    index.write(run / "snapshots.pvd");
+}
+
+// 0 deg over x 0.5-12.5 mm, 30 deg over 4.2-14.59 mm, 60 deg over 9.7-14.2 mm: the sections
+// at x = 1, 3, ..., 19 mm see known sets of them (none from x = 15 mm on).
+const std::vector<Fibre> known_fibres{{0.5 * mm, 5 * mm, 12 * mm, 0.0, 13},
+                                      {4.2 * mm, 1 * mm, 12 * mm, 30 * deg, 13},
+                                      {9.7 * mm, 1 * mm, 9 * mm, 60 * deg, 10}};
+
+TEST(AnalyseCommand, GivesTheExactOrientationFactorsOfStraightFibres) {
+    const test::TempDir dir;
+    const Particles particles = specimen(known_fibres);
+    write_run(dir / "run", particles);
+    const Command c =
+        run_engine(dir, fmt::format("analyse '{}' {} --out '{}'", (dir / "run").string(), box_arg,
+                                    (dir / "report").string()));
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    const nlohmann::json summary =
+        nlohmann::json::parse(test::read_text(dir / "report/summary.json"));
+    ASSERT_EQ(summary.at("section_count"), 10);
+    EXPECT_EQ(summary.at("fibre_count"), 3);
+    EXPECT_EQ(summary.at("inputs").at("source").at("snapshot"), "snapshots/step_000100.vtu");
+
+    const double c30 = std::cos(30 * deg), c60 = std::cos(60 * deg);
+    const std::vector<double> expected{1.0,
+                                       1.0,
+                                       (1 + c30) / 2,
+                                       (1 + c30) / 2,
+                                       (1 + c30) / 2,
+                                       (1 + c30 + c60) / 3,
+                                       (c30 + c60) / 2,
+                                       0.0,
+                                       0.0,
+                                       0.0};
+    const analysis::SpecimenSections in_process = analysis::analyse_geometry(
+        chains_of(particles), analysis::SpecimenBox{{0, 0, 0}, {0.02, 0.01, 0.01}}, {});
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const double theta = summary.at("sections").at(i).at("orientation_factor");
+        EXPECT_NEAR(theta, expected[i], 1e-12) << "section " << i;
+        EXPECT_EQ(test::bits(theta), test::bits(in_process.sections[i].orientation_factor));
+    }
+    EXPECT_GT(summary.at("max_peak_stress_Pa").get<double>(), 0.0);
+    EXPECT_EQ(summary.at("min_peak_stress_Pa").get<double>(), 0.0); // sections 7-9: no fibre
+    for (const char* file : {"sections.csv", "section_curves.csv", "angle_histograms.csv",
+                             "layers.csv", "fibres.csv"}) {
+        EXPECT_TRUE(std::filesystem::exists(dir / "report" / file)) << file;
+    }
+}
+
+TEST(AnalyseCommand, WritesIntoRunDirAnalysisByDefault) {
+    const test::TempDir dir;
+    write_run(dir / "run", specimen(known_fibres));
+    const Command c =
+        run_engine(dir, fmt::format("analyse '{}' {}", (dir / "run").string(), box_arg));
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "run/analysis/summary.json"));
+}
+
+// Exit 2, one stderr line naming `names`, nothing written into the run or the out dir.
+void expect_refused(const test::TempDir& dir, const std::filesystem::path& run,
+                    const std::string& options, const std::string& names) {
+    const Command c = run_engine(dir, fmt::format("analyse '{}' {} --out '{}'", run.string(),
+                                                  options, (dir / "report").string()));
+    EXPECT_EQ(c.exit_status, 2) << options << ": " << c.err;
+    EXPECT_NE(c.err.find(names), std::string::npos) << c.err;
+    EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "report")) << options;
+    EXPECT_FALSE(std::filesystem::exists(run / "analysis")) << options;
+}
+
+TEST(AnalyseCommand, RefusesBadOptionsNamingThem) {
+    const test::TempDir dir;
+    const std::filesystem::path run = dir / "run";
+    write_run(run, specimen(known_fibres));
+    expect_refused(dir, run, "", "--box");
+    expect_refused(dir, run, "--box 0:0.02,0:0.01", "--box");
+    expect_refused(dir, run, "--box 0:0.02,0:0.01,0:zero", "--box");
+    expect_refused(dir, run, "--box 0:0.02,0:0.01,0:0.01,0:1", "--box");
+    expect_refused(dir, run, "--box 0.02:0,0:0.01,0:0.01", "--box");
+    expect_refused(dir, run, "--box 0:0.02,0.01:0.01,0:0.01", "--box");
+    expect_refused(dir, run, fmt::format("{} --vf 0.03", box_arg), "--vf");
+    expect_refused(dir, run, fmt::format("{} --fibre-length 0", box_arg), "--fibre-length");
+    expect_refused(dir, run, fmt::format("{} --section-spacing 0.05", box_arg),
+                   "--section-spacing");
+    expect_refused(dir, run, fmt::format("{} --layer-spacing -1", box_arg), "--layer-spacing");
+}
+
+TEST(AnalyseCommand, RefusesRunsWithoutAUsableSnapshotNamingThePath) {
+    const test::TempDir dir;
+    expect_refused(dir, dir / "no_such_run", box_arg, "RUN_DIR");
+
+    std::filesystem::create_directories(dir / "empty_run");
+    expect_refused(dir, dir / "empty_run", box_arg, "snapshots.pvd");
+
+    std::filesystem::create_directories(dir / "unindexed_run");
+    PvdIndex{}.write(dir / "unindexed_run/snapshots.pvd");
+    expect_refused(dir, dir / "unindexed_run", box_arg, "snapshots.pvd");
+
+    write_run(dir / "mortar_only", specimen({}));
+    expect_refused(dir, dir / "mortar_only", box_arg, "step_000100.vtu");
+
+    write_run(dir / "truncated", specimen(known_fibres));
+    const std::filesystem::path last = dir / "truncated/snapshots/step_000100.vtu";
+    std::filesystem::resize_file(last, std::filesystem::file_size(last) / 2);
+    expect_refused(dir, dir / "truncated", box_arg, "step_000100.vtu");
+}
+
+bool matplotlib_available() {
+    return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+}
+
+void expect_non_empty_png(const std::filesystem::path& file) {
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    EXPECT_GT(std::filesystem::file_size(file), 1000u) << file;
+    EXPECT_EQ(test::read_text(file).substr(1, 3), "PNG") << file;
+}
+
+TEST(Plots, AnalyseDrawsItsPngs) {
+    if (!matplotlib_available()) {
+        GTEST_SKIP() << "matplotlib is not importable by /usr/bin/python3";
+    }
+    const test::TempDir dir;
+    write_run(dir / "run", specimen(known_fibres));
+    const Command c =
+        run_engine(dir, fmt::format("analyse '{}' {}", (dir / "run").string(), box_arg));
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    EXPECT_EQ(c.out.find("warning"), std::string::npos) << c.out;
+    for (const char* png : {"section_curves.png", "sections_along_x.png", "section_counts.png",
+                            "layers.png", "angle_histograms.png"}) {
+        expect_non_empty_png(dir / "run/analysis" / png);
+    }
+}
+
+TEST(Plots, BridgingDrawsItsCurve) {
+    if (!matplotlib_available()) {
+        GTEST_SKIP() << "matplotlib is not importable by /usr/bin/python3";
+    }
+    const test::TempDir dir;
+    const Command c =
+        run_engine(dir, fmt::format("bridging --out '{}'", (dir / "bridging").string()));
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    expect_non_empty_png(dir / "bridging/bridging_curve.png");
+}
+
+TEST(Plots, AFailingScriptIsOneWarningAndTheRunGoesOn) {
+    const test::TempDir dir;
+    EXPECT_FALSE(draw_plots("no_such_script.py", dir.path()));
+}
+
+} // namespace
+} // namespace ecc
