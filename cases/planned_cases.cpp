@@ -10,8 +10,6 @@ const bool planned_registered = [] {
     const std::string solver = "the WCSPH solver";
     const std::string fresh_ecc = "the WCSPH solver, flexible fibres and the case geometry";
     for (PlannedCase c : std::vector<PlannedCase>{
-             {"hydrostatic-2d", "Verification: water column at rest, 2D", solver},
-             {"hydrostatic-3d", "Verification: water column at rest, 3D", solver},
              {"poiseuille-2d", "Verification: Newtonian flow between plates", solver},
              {"bingham-poiseuille-2d", "Verification: Cross-model flow between plates", solver},
              {"couette-2d", "Verification: imposed simple shear", solver},

@@ -1,0 +1,154 @@
+#include "solver/flow_run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "io/atomic_file.hpp"
+#include "io/csv_table.hpp"
+#include "io/particle_snapshot.hpp"
+#include "io/pvd_index.hpp"
+#include "io/run_summary.hpp"
+
+namespace ecc {
+
+namespace {
+
+template <int D>
+std::pair<Real, Real> kinetic_energy_and_max_speed(const Particles& p) {
+    Real energy = 0, max_speed2 = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        Real v2 = 0;
+        for (int d = 0; d < D; ++d) {
+            v2 += p.v[d][a] * p.v[d][a];
+        }
+        energy += 0.5 * p.mass[a] * v2;
+        max_speed2 = std::max(max_speed2, v2);
+    }
+    return {energy, std::sqrt(max_speed2)};
+}
+
+} // namespace
+
+template <int D>
+void write_flow_snapshot(const std::filesystem::path& path, const FlowSolver<D>& solver) {
+    const Particles& fluid = solver.fluid();
+    const BoundaryParticles& walls = solver.scene().walls;
+    Particles out(D);
+    out.reserve(fluid.size() + walls.size());
+    for (std::size_t a = 0; a < fluid.size(); ++a) {
+        Real x[D];
+        for (int d = 0; d < D; ++d) {
+            x[d] = fluid.x[d][a];
+        }
+        const ParticleIndex i =
+            out.add(fluid.kind[a], x, fluid.rho[a], fluid.mass[a], fluid.fibre_id[a]);
+        for (int d = 0; d < D; ++d) {
+            out.v[d][i] = fluid.v[d][a];
+        }
+        out.p[i] = fluid.p[a];
+    }
+    out.links = fluid.links; // the fluid comes first, so its indices stay valid
+    walls.append_to(out, solver.settings().material.density, 0.0);
+    std::vector<Real> mu(out.size(), 0.0), gdot(out.size(), 0.0);
+    std::copy(solver.fields().mu_eff.begin(), solver.fields().mu_eff.end(), mu.begin());
+    std::copy(solver.fields().shear_rate.begin(), solver.fields().shear_rate.end(), gdot.begin());
+    write_particle_snapshot(path, out, {{"mu_eff", mu}, {"shear_rate", gdot}});
+}
+
+template <int D>
+void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& settings,
+              const FlowMeasurements<D>& measurements) {
+    RunSummary& summary = context.summary;
+    summary.dimension = D;
+    summary.dx = settings.dx;
+    summary.h = settings.h;
+    const std::size_t wall_count = scene.walls.size();
+    FlowSolver<D> solver(std::move(scene), settings);
+    summary.particles = count_particles(solver.fluid());
+    summary.particles.boundary = wall_count;
+
+    const std::filesystem::path snapshots = context.out_dir / "snapshots";
+    create_output_directory(snapshots);
+    PvdIndex index;
+    std::vector<std::string> columns = {"time_s",           "dt_s",          "step",
+                                        "kinetic_energy_J", "max_speed_m_s", "dt_limit"};
+    columns.insert(columns.end(), measurements.columns.begin(), measurements.columns.end());
+    CsvTable monitors(columns);
+
+    auto snapshot = [&](const std::string& prefix) {
+        const std::string name = fmt::format("{}step_{:06d}.vtu", prefix, solver.steps());
+        write_flow_snapshot(snapshots / name, solver);
+        index.add(solver.time(), std::filesystem::path("snapshots") / name);
+        index.write(context.out_dir / "snapshots.pvd");
+    };
+    auto record = [&] {
+        const auto [energy, speed] = kinetic_energy_and_max_speed<D>(solver.fluid());
+        std::vector<double> row = {
+            solver.time(), solver.dt(), static_cast<double>(solver.steps()),
+            energy,        speed,       static_cast<double>(solver.limited_by())};
+        if (measurements.sample) {
+            const auto extra = measurements.sample(solver);
+            row.insert(row.end(), extra.begin(), extra.end());
+        }
+        monitors.add_row(row);
+        monitors.write(context.out_dir / "monitors.csv");
+    };
+
+    const auto start = std::chrono::steady_clock::now();
+    auto last_progress = start;
+    snapshot("");
+    record();
+    Real next_output = settings.output_interval;
+    bool output_is_current = true;
+    while (solver.time() < settings.t_end * (1 - 1e-12)) {
+        solver.step();
+        output_is_current = false;
+        if (const auto problem = solver.check_stability()) {
+            spdlog::error("step {}, t = {:.6g} s: {}: {}", solver.steps(), solver.time(),
+                          problem->reason, problem->detail);
+            summary.status = "stopped: " + problem->reason;
+            snapshot("unstable_");
+            break;
+        }
+        if (solver.time() >= next_output * (1 - 1e-12)) {
+            snapshot("");
+            record();
+            output_is_current = true;
+            while (next_output <= solver.time() * (1 + 1e-12)) {
+                next_output += settings.output_interval;
+            }
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_progress > std::chrono::seconds(5)) {
+            last_progress = now;
+            const double wall = std::chrono::duration<double>(now - start).count();
+            const double rate = solver.time() / wall;
+            spdlog::info("t = {:.4g} / {:.4g} s, {:.1f} steps/s, dt = {:.3g} s ({}), ETA {:.0f} s",
+                         solver.time(), settings.t_end, solver.steps() / wall, solver.dt(),
+                         to_string(solver.limited_by()),
+                         rate > 0 ? (settings.t_end - solver.time()) / rate : 0.0);
+        }
+    }
+    if (!output_is_current && summary.status == "ok") {
+        snapshot("");
+        record();
+    }
+    summary.steps = solver.steps();
+    summary.simulated_time_s = solver.time();
+    summary.indices["neighbour_rebuilds"] = static_cast<double>(solver.neighbour_rebuilds());
+    if (measurements.finish && summary.status == "ok") {
+        measurements.finish(solver, summary);
+    }
+}
+
+template void run_flow<2>(RunContext&, FlowScene<2>, const SolverSettings&,
+                          const FlowMeasurements<2>&);
+template void run_flow<3>(RunContext&, FlowScene<3>, const SolverSettings&,
+                          const FlowMeasurements<3>&);
+template void write_flow_snapshot<2>(const std::filesystem::path&, const FlowSolver<2>&);
+template void write_flow_snapshot<3>(const std::filesystem::path&, const FlowSolver<3>&);
+
+} // namespace ecc

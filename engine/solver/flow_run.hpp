@@ -1,0 +1,37 @@
+#pragma once
+// Running a flow case: the step loop with its outputs (snapshots, monitors, progress, the
+// summary) and the stop on instability. Cases supply the scene and what they measure.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/case_registry.hpp"
+#include "solver/flow_scene.hpp"
+#include "solver/flow_solver.hpp"
+#include "solver/solver_settings.hpp"
+
+namespace ecc {
+
+// What a case measures: extra monitor columns (names with units) sampled at every output,
+// and the indices it reports at the end.
+template <int D>
+struct FlowMeasurements {
+    std::vector<std::string> columns;
+    std::function<std::vector<Real>(const FlowSolver<D>&)> sample;
+    std::function<void(const FlowSolver<D>&, RunSummary&)> finish;
+};
+
+// Runs to settings.t_end. Writes snapshots/step_NNNNNN.vtu + snapshots.pvd every
+// output_interval of simulated time, monitors.csv (time_s, dt_s, step, kinetic_energy_J,
+// max_speed_m_s, dt_limit, then the case's columns) and fills the summary. On instability
+// it writes the offending state as snapshots/unstable_step_NNNNNN.vtu, logs the particle,
+// and sets status "stopped: <reason>".
+template <int D>
+void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& settings,
+              const FlowMeasurements<D>& measurements);
+
+// The fluid and the boundary particles in one snapshot, with mu_eff and the shear rate.
+template <int D>
+void write_flow_snapshot(const std::filesystem::path& path, const FlowSolver<D>& solver);
+
+} // namespace ecc

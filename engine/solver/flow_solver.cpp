@@ -1,0 +1,239 @@
+#include "solver/flow_solver.hpp"
+
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include "boundary/motion.hpp"
+#include "solver/density_filter.hpp"
+#include "solver/gradient_pass.hpp"
+
+namespace ecc {
+
+namespace {
+
+template <int D>
+typename CellGrid<D>::Point to_point(const std::array<Real, D>& a) {
+    typename CellGrid<D>::Point p;
+    for (int d = 0; d < D; ++d) {
+        p[d] = a[d];
+    }
+    return p;
+}
+
+template <int D>
+std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>> make_kernel(const SolverSettings& s) {
+    if (s.kernel == KernelType::wendland_c2) {
+        return WendlandC2Kernel<D>(s.h);
+    }
+    return CubicSplineKernel<D>(s.h);
+}
+
+template <int D>
+ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, Real w_at_dx) {
+    const auto eos = TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, s.gravity,
+                                                           scene.fill_height);
+    WallForceParameters wall;
+    wall.smoothing_length = s.h;
+    wall.particle_spacing = s.dx;
+    wall.reference_sound_speed = eos.c0();
+    wall.sound_speed_coefficient = s.coef_c;
+    wall.velocity_gain = s.wall_velocity_gain;
+    wall.wall_viscosity = s.wall_viscosity;
+    wall.depth.mode = s.sphysics_depth_ramp ? DepthRamp::Mode::sphysics : DepthRamp::Mode::uniform;
+    wall.depth.datum = scene.fill_bottom;
+    wall.depth.fill_height = scene.fill_height;
+    wall.depth.gravity = s.gravity;
+    return ForceModels<D>{eos,
+                          MonaghanArtificialViscosity(s.h, s.artificial_viscosity),
+                          TensileCorrection(w_at_dx),
+                          s.tensile_correction ? Real(1) : Real(0),
+                          s.xsph_epsilon,
+                          WallForceModel<D>(wall),
+                          scene.body_force};
+}
+
+template <int D>
+Real kernel_at(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& k, Real r) {
+    return std::visit([r](const auto& w) { return w.value(r); }, k);
+}
+
+template <class F>
+void parallel_over(std::size_t n, F&& f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                              f(i);
+                          }
+                      });
+}
+
+} // namespace
+
+template <int D>
+FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
+    : scene_(std::move(scene)), settings_(settings),
+      fields_(scene_.fluid, settings.correction == KernelCorrection::gradient),
+      kernel_(make_kernel<D>(settings)),
+      rheology_(make_rheology(settings.rheology, settings.material)),
+      models_(make_models<D>(scene_, settings, kernel_at<D>(kernel_, settings.dx))),
+      grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
+            settings.neighbour_skin * 2 * settings.h),
+      wall_grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
+                 settings.neighbour_skin * 2 * settings.h) {
+    // The passes for this run's kernel and correction, instantiated once.
+    std::visit(
+        [&](const auto& w) {
+            auto bind = [&]<KernelCorrection C>() {
+                passes_ = [this, w] {
+                    std::visit(
+                        [&](const auto& law) {
+                            gradient_pass<D, std::decay_t<decltype(w)>, C>(scene_.fluid, fields_,
+                                                                           grid_, w, law);
+                        },
+                        rheology_);
+                    force_pass<D, std::decay_t<decltype(w)>, C>(scene_.fluid, fields_, grid_,
+                                                                scene_.walls, wall_grid_, w,
+                                                                models_, pair_rate_);
+                };
+            };
+            switch (settings_.correction) {
+            case KernelCorrection::shepard:
+                bind.template operator()<KernelCorrection::shepard>();
+                break;
+            case KernelCorrection::gradient:
+                bind.template operator()<KernelCorrection::gradient>();
+                break;
+            case KernelCorrection::none:
+                bind.template operator()<KernelCorrection::none>();
+                break;
+            }
+        },
+        kernel_);
+    move_to_time(scene_.walls, scene_.parts, 0);
+    update_pressure();
+    grid_.build(scene_.fluid);
+    wall_grid_.build(scene_.walls);
+}
+
+template <int D>
+void FlowSolver<D>::update_pressure() {
+    Particles& p = scene_.fluid;
+    parallel_over(p.size(), [&](std::size_t a) { p.p[a] = models_.eos.pressure(p.rho[a]); });
+}
+
+template <int D>
+void FlowSolver<D>::rebuild_neighbours_if_needed() {
+    if (grid_.needs_rebuild(scene_.fluid)) {
+        grid_.build(scene_.fluid);
+        ++rebuilds_;
+    }
+    if (wall_grid_.needs_rebuild(scene_.walls)) {
+        wall_grid_.build(scene_.walls);
+    }
+}
+
+template <int D>
+void FlowSolver<D>::evaluate() {
+    rebuild_neighbours_if_needed();
+    pair_rate_.resize(scene_.fluid.size());
+    passes_();
+}
+
+template <int D>
+TimeStep FlowSolver<D>::evaluation_time_step() const {
+    const Particles& p = scene_.fluid;
+    const FluidFields<D>& f = fields_;
+    const TimeStepMaxima maxima = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, p.size(), 4096), TimeStepMaxima{},
+        [&](const tbb::blocked_range<std::size_t>& r, TimeStepMaxima m) {
+            for (std::size_t a = r.begin(); a != r.end(); ++a) {
+                Real a2 = 0;
+                for (int d = 0; d < D; ++d) {
+                    a2 += (*f.dv[d])[a] * (*f.dv[d])[a];
+                }
+                m.observe_acceleration(std::sqrt(a2));
+                m.observe_sound_speed(models_.eos.sound_speed(p.rho[a]));
+                m.observe_pair_rate(pair_rate_[a]);
+                m.observe_viscosity(f.mu_eff[a]);
+            }
+            return m;
+        },
+        [](TimeStepMaxima x, const TimeStepMaxima& y) {
+            x.merge(y);
+            return x;
+        });
+    TimeStepParameters parameters{settings_.h, settings_.dx, settings_.material.density};
+    parameters.cfl = settings_.cfl;
+    parameters.viscous_coefficient = settings_.viscous_dt_coefficient;
+    return compute_time_step(parameters, maxima);
+}
+
+template <int D>
+void FlowSolver<D>::step() {
+    Particles& p = scene_.fluid;
+    FluidFields<D>& f = fields_;
+
+    evaluate(); // rates at t^n
+    const TimeStep first = evaluation_time_step();
+    if (steps_ == 0) {
+        dt_ = first.dt;
+        limited_by_ = first.limited_by;
+    }
+    const Real dt = dt_;
+
+    // Predict to t^n + dt/2 from the rates at t^n.
+    parallel_over(p.size(), [&](std::size_t a) {
+        f.rho_start[a] = p.rho[a];
+        p.rho[a] += 0.5 * dt * f.drho[a];
+        for (int d = 0; d < D; ++d) {
+            (*f.v_start[d])[a] = p.v[d][a];
+            (*f.x_start[d])[a] = p.x[d][a];
+            p.v[d][a] += 0.5 * dt * (*f.dv[d])[a];
+            p.x[d][a] += 0.5 * dt * (*f.dx[d])[a];
+        }
+    });
+    update_pressure();
+    move_to_time(scene_.walls, scene_.parts, time_ + 0.5 * dt);
+
+    evaluate(); // rates at the predicted half step
+    const TimeStep second = evaluation_time_step();
+
+    // Correct to t^n + dt/2 with those rates, then phi^(n+1) = 2 phi^(n+1/2) - phi^n,
+    // that is phi^n + dt * rate*.
+    parallel_over(p.size(), [&](std::size_t a) {
+        p.rho[a] = f.rho_start[a] + dt * f.drho[a];
+        for (int d = 0; d < D; ++d) {
+            p.v[d][a] = (*f.v_start[d])[a] + dt * (*f.dv[d])[a];
+            p.x[d][a] = (*f.x_start[d])[a] + dt * (*f.dx[d])[a];
+        }
+    });
+    time_ += dt;
+    ++steps_;
+    move_to_time(scene_.walls, scene_.parts, time_);
+    if (settings_.density_filter_interval > 0 &&
+        steps_ % static_cast<std::uint64_t>(settings_.density_filter_interval) == 0) {
+        rebuild_neighbours_if_needed();
+        std::visit([&](const auto& w) { shepard_density_filter(p, grid_, w, scratch_); }, kernel_);
+    }
+    update_pressure();
+
+    const TimeStep next = smaller_time_step(first, second);
+    dt_ = next.dt;
+    limited_by_ = next.limited_by;
+}
+
+template <int D>
+std::optional<Instability> FlowSolver<D>::check_stability() const {
+    StabilityLimits limits;
+    limits.rho0 = settings_.material.density;
+    return ecc::check_stability<D>(scene_.fluid, limits, scene_.lower, scene_.upper, scene_.walls,
+                                   wall_grid_);
+}
+
+template class FlowSolver<2>;
+template class FlowSolver<3>;
+
+} // namespace ecc

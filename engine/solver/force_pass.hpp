@@ -1,0 +1,223 @@
+#pragma once
+// Pass 2 of an evaluation (model.md sections 3 and 4): for every fluid or fibre particle a,
+//   d v_a/dt = - sum_b m_b ( P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab + T_ab ) grad_a W~_ab
+//              + sum_b m_b ( tau_a/rho_a^2 + tau_b/rho_b^2 ) . grad_a W~_ab
+//              + g + f_wall,a
+// over fluid and fibre neighbours b (Pi: artificial viscosity, T: tensile correction), and
+// the position rate dr_a/dt = v_a + eps sum_b (m_b / rho_ab) (v_b - v_a) W_ab (XSPH).
+// Boundary particles act only through f_wall (repulsion and friction, boundary/wall_force).
+//
+// Kernel correction: with `shepard` every gradient is grad_a W / S_a, with `none` it is
+// grad_a W; both are one factor per particle, applied after the sums. With `gradient`
+// the a-side terms use L_a grad W and the b-side terms L_b grad W (model.md section 3);
+// the pair terms Pi and T, which belong to neither side, use the mean (L_a + L_b)/2.
+#include <array>
+
+#include <Eigen/Dense>
+
+#include "boundary/boundary_particles.hpp"
+#include "boundary/wall_force.hpp"
+#include "neighbours/cell_grid.hpp"
+#include "particles/particles.hpp"
+#include "solver/fluid_fields.hpp"
+#include "solver/pair_loop.hpp"
+#include "solver/solver_settings.hpp"
+#include "sph/artificial_viscosity.hpp"
+#include "sph/equation_of_state.hpp"
+#include "sph/tensile_correction.hpp"
+
+namespace ecc {
+
+// What pass 2 needs besides the particles: the material and pair-term models and the
+// boundary. `tensile_weight` is 1 with the tensile correction and 0 without.
+template <int D>
+struct ForceModels {
+    TaitEquationOfState eos;
+    MonaghanArtificialViscosity viscosity;
+    TensileCorrection tensile;
+    Real tensile_weight;
+    Real xsph_epsilon;
+    WallForceModel<D> wall;
+    std::array<Real, D> body_force; // gravity (or a driving acceleration), m/s^2
+};
+
+namespace detail {
+
+template <int D, class T>
+struct ForceSums {
+    std::array<T, D> raw_gradient;  // sum m_b g
+    std::array<T, D> raw_pair_term; // sum m_b (Pi + T) g (a side's share)
+    std::array<T, D> b_side;        // sum m_b [-(P_b/rho_b^2 + share Pi) gb + tau_b/rho_b^2 gb]
+    std::array<T, D> xsph;          // sum m_b / rho_ab (v_b - v_a) W
+    T pair_rate;                    // max of v_ab . r_ab / (r_ab^2 + 0.01 h^2)
+    ForceSums() : pair_rate(T(0)) {
+        raw_gradient.fill(T(0));
+        raw_pair_term.fill(T(0));
+        b_side.fill(T(0));
+        xsph.fill(T(0));
+    }
+};
+
+} // namespace detail
+
+template <int D, class Kernel, KernelCorrection Correction>
+void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
+                const BoundaryParticles& walls, const CellGrid<D>& wall_grid, const Kernel& w,
+                const ForceModels<D>& m, AlignedVector<Real>& pair_rate) {
+    using pair_loop::Batch;
+    using pair_loop::load;
+    using pair_loop::total;
+    constexpr bool matrix_correction = Correction == KernelCorrection::gradient;
+    // The share of the pair terms on the a side (the rest goes with L_b on the b side).
+    constexpr Real a_share = matrix_correction ? 0.5 : 1.0;
+    constexpr int nt = FluidFields<D>::stress_components;
+    const Real support2 = w.support_radius() * w.support_radius();
+
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+        std::array<Real, D> xa, va;
+        for (int d = 0; d < D; ++d) {
+            xa[d] = p.x[d][a];
+            va[d] = p.v[d][a];
+        }
+        const Real rho_a = p.rho[a];
+        const Real c_a = m.eos.sound_speed(rho_a);
+        const Real tensile_a =
+            m.tensile_weight * TensileCorrection::particle_coefficient(p.p[a], rho_a);
+
+        detail::ForceSums<D, Batch> batch_sums;
+        detail::ForceSums<D, Real> scalar_sums;
+        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
+            using T = decltype(t);
+            auto& s = [&]() -> auto& {
+                if constexpr (std::is_same_v<T, Real>) {
+                    return scalar_sums;
+                } else {
+                    return batch_sums;
+                }
+            }
+            ();
+            std::array<T, D> r, dv;
+            T r2(0), v_dot_r(0);
+            for (int d = 0; d < D; ++d) {
+                r[d] = T(xa[d]) - load<T>(p.x[d], b);
+                dv[d] = load<T>(p.v[d], b) - T(va[d]);
+                r2 = r2 + r[d] * r[d];
+                v_dot_r = v_dot_r - dv[d] * r[d]; // v_ab . r_ab, v_ab = v_a - v_b
+            }
+            const T distance = xsimd::sqrt(r2);
+            const T kernel = w.value(distance);
+            const T factor = w.gradient_factor(distance);
+            const T mass = load<T>(p.mass, b);
+            const T rho_b = load<T>(p.rho, b);
+            const T p_b = load<T>(p.p, b);
+            const T inv_rho2_b = T(1) / (rho_b * rho_b);
+
+            const T pi =
+                m.viscosity.pi(v_dot_r, r2, T(c_a), m.eos.sound_speed(rho_b), T(rho_a), rho_b);
+            const T tensile = m.tensile.pair_term(
+                kernel, T(tensile_a),
+                T(m.tensile_weight) * TensileCorrection::particle_coefficient(p_b, rho_b));
+            const T pair_term = pi + tensile;
+
+            std::array<T, D> g, gb;
+            for (int d = 0; d < D; ++d) {
+                g[d] = factor * r[d];
+            }
+            if constexpr (matrix_correction) {
+                for (int i = 0; i < D; ++i) {
+                    gb[i] = T(0);
+                    for (int j = 0; j < D; ++j) {
+                        gb[i] = gb[i] + load<T>(*f.correction[i * D + j], b) * g[j];
+                    }
+                }
+            } else {
+                gb = g;
+            }
+            const T pressure_b = p_b * inv_rho2_b + T(1 - a_share) * pair_term;
+            std::array<T, nt> tau_b;
+            for (int k = 0; k < nt; ++k) {
+                tau_b[k] = load<T>(*f.stress[k], b) * inv_rho2_b;
+            }
+            const T xsph_weight = mass / (T(0.5) * (T(rho_a) + rho_b)) * kernel;
+            for (int i = 0; i < D; ++i) {
+                T viscous_b(0);
+                for (int j = 0; j < D; ++j) {
+                    viscous_b = viscous_b + tau_b[stress_index<D>(i, j)] * gb[j];
+                }
+                s.raw_gradient[i] = s.raw_gradient[i] + mass * g[i];
+                s.raw_pair_term[i] = s.raw_pair_term[i] + mass * pair_term * g[i];
+                s.b_side[i] = s.b_side[i] + mass * (viscous_b - pressure_b * gb[i]);
+                s.xsph[i] = s.xsph[i] + xsph_weight * dv[i];
+            }
+            s.pair_rate =
+                xsimd::max(s.pair_rate, simd::select(r2 < T(support2),
+                                                     m.viscosity.pair_rate(v_dot_r, r2), T(0)));
+        });
+
+        // The a-side correction: L_a, or the scalar 1/S_a (shepard) or 1 (none).
+        using Vector = Eigen::Matrix<Real, D, 1>;
+        using Matrix = Eigen::Matrix<Real, D, D>;
+        Matrix l = Matrix::Identity();
+        if constexpr (matrix_correction) {
+            for (int k = 0; k < D * D; ++k) {
+                l(k / D, k % D) = (*f.correction[k])[a];
+            }
+        } else if constexpr (Correction == KernelCorrection::shepard) {
+            l /= f.shepard[a];
+        }
+        Vector gradient_sum, pair_sum, b_side;
+        for (int i = 0; i < D; ++i) {
+            gradient_sum(i) = total(batch_sums.raw_gradient[i]) + scalar_sums.raw_gradient[i];
+            pair_sum(i) = total(batch_sums.raw_pair_term[i]) + scalar_sums.raw_pair_term[i];
+            b_side(i) = total(batch_sums.b_side[i]) + scalar_sums.b_side[i];
+        }
+        if constexpr (!matrix_correction) {
+            b_side = l * b_side; // the b side shares the a side's factor
+        }
+        const Vector corrected = l * gradient_sum;
+        Matrix tau_a;
+        for (int i = 0; i < D; ++i) {
+            for (int j = 0; j < D; ++j) {
+                tau_a(i, j) = (*f.stress[stress_index<D>(i, j)])[a] / (rho_a * rho_a);
+            }
+        }
+        const Real pressure_a = p.p[a] / (rho_a * rho_a);
+        Vector acceleration =
+            -pressure_a * corrected + tau_a * corrected - a_share * (l * pair_sum) + b_side;
+
+        // Walls: the boundary particles of the same cells (same grid geometry).
+        WallForceTarget<D> target;
+        target.position = xa;
+        target.velocity = va;
+        target.sound_speed = c_a;
+        target.volume = p.mass[a] / rho_a;
+        std::array<Batch, D> wall_batch;
+        wall_batch.fill(Batch(Real(0)));
+        std::array<Real, D> wall_scalar{};
+        wall_grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
+            ParticleIndex k = begin;
+            for (; k + simd::lanes <= end; k += simd::lanes) {
+                const auto push = m.wall.acceleration_batch(w, target, walls, k);
+                for (int d = 0; d < D; ++d) {
+                    wall_batch[d] = wall_batch[d] + push[d];
+                }
+            }
+            for (; k != end; ++k) {
+                const auto push = m.wall.acceleration(w, target, walls, k);
+                for (int d = 0; d < D; ++d) {
+                    wall_scalar[d] += push[d];
+                }
+            }
+        });
+
+        for (int d = 0; d < D; ++d) {
+            (*f.dv[d])[a] =
+                acceleration(d) + total(wall_batch[d]) + wall_scalar[d] + m.body_force[d];
+            (*f.dx[d])[a] =
+                va[d] + m.xsph_epsilon * (total(batch_sums.xsph[d]) + scalar_sums.xsph[d]);
+        }
+        pair_rate[a] = std::max(pair_loop::largest(batch_sums.pair_rate), scalar_sums.pair_rate);
+    });
+}
+
+} // namespace ecc

@@ -1,0 +1,162 @@
+#pragma once
+// Pass 1 of an evaluation (model.md section 3): for every fluid or fibre particle a, over
+// its fluid and fibre neighbours b,
+//   S_a = sum_b V_b W_ab                                  (Shepard sum, a included)
+//   M_a = sum_b V_b grad_a W_ab (x) (r_b - r_a)           (gradient correction only)
+//   (dv_i/dx_j)_a = sum_b V_b (v_b - v_a)_i (grad_a W~_ab)_j      (velocity gradient)
+//   d rho_a/dt    = sum_b m_b v_ab . grad_a W~_ab                   (continuity)
+// with V_b = m_b/rho_b and grad_a W~ = L_a grad_a W, L_a = I/S_a (shepard), M_a^-1
+// (gradient; symmetrised, I where ill-conditioned) or I (none). L_a is the same for every
+// b, so the raw sums are gathered and L_a applied once per particle. Then the shear rate,
+// mu_eff from the rheology law, and the viscous stress tau = mu_eff E (model.md section 2).
+#include <array>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "neighbours/cell_grid.hpp"
+#include "particles/particles.hpp"
+#include "solver/fluid_fields.hpp"
+#include "solver/pair_loop.hpp"
+#include "solver/solver_settings.hpp"
+#include "sph/rheology.hpp"
+
+namespace ecc {
+
+namespace detail {
+
+template <int D, class T>
+struct GradientSums {
+    T shepard = T(0);
+    std::array<std::array<T, D>, D> moment{};   // M_ij
+    std::array<std::array<T, D>, D> velocity{}; // sum V_b (v_b - v_a)_i g_j
+    std::array<std::array<T, D>, D> mass{};     // sum m_b (v_b - v_a)_i g_j
+    GradientSums() {
+        for (auto* m : {&moment, &velocity, &mass}) {
+            for (auto& row : *m) {
+                row.fill(T(0));
+            }
+        }
+    }
+};
+
+// L_a from the raw sums (model.md section 3, "Kernel correction").
+template <int D>
+Eigen::Matrix<Real, D, D> correction_matrix(KernelCorrection c, Real shepard,
+                                            const Eigen::Matrix<Real, D, D>& moment) {
+    using Matrix = Eigen::Matrix<Real, D, D>;
+    switch (c) {
+    case KernelCorrection::shepard:
+        return Matrix::Identity() / shepard;
+    case KernelCorrection::none:
+        return Matrix::Identity();
+    case KernelCorrection::gradient: {
+        const Matrix symmetric = 0.5 * (moment + moment.transpose());
+        Eigen::SelfAdjointEigenSolver<Matrix> eigen;
+        eigen.computeDirect(symmetric, Eigen::EigenvaluesOnly);
+        const auto& lambda = eigen.eigenvalues(); // ascending
+        // Well conditioned: positive definite with condition number below 10 (near a free
+        // surface M loses rank in the normal direction; there L = I, as model.md says).
+        if (lambda(0) > 0.1 * lambda(D - 1) && lambda(0) > 0) {
+            return symmetric.inverse();
+        }
+        return Matrix::Identity();
+    }
+    }
+    return Matrix::Identity();
+}
+
+} // namespace detail
+
+template <int D, class Kernel, KernelCorrection Correction, class Law>
+void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid, const Kernel& w,
+                   const Law& law) {
+    using pair_loop::load;
+    using pair_loop::total;
+    constexpr bool with_moment = Correction == KernelCorrection::gradient;
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+        std::array<Real, D> xa, va;
+        for (int d = 0; d < D; ++d) {
+            xa[d] = p.x[d][a];
+            va[d] = p.v[d][a];
+        }
+        detail::GradientSums<D, pair_loop::Batch> batch_sums;
+        detail::GradientSums<D, Real> scalar_sums;
+        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
+            using T = decltype(t);
+            auto& s = [&]() -> auto& {
+                if constexpr (std::is_same_v<T, Real>) {
+                    return scalar_sums;
+                } else {
+                    return batch_sums;
+                }
+            }
+            ();
+            std::array<T, D> r;
+            T r2(0);
+            for (int d = 0; d < D; ++d) {
+                r[d] = T(xa[d]) - load<T>(p.x[d], b);
+                r2 = r2 + r[d] * r[d];
+            }
+            const T distance = xsimd::sqrt(r2);
+            const T mass = load<T>(p.mass, b);
+            const T volume = mass / load<T>(p.rho, b);
+            s.shepard = s.shepard + volume * w.value(distance);
+            const T factor = w.gradient_factor(distance);
+            std::array<T, D> g; // grad_a W_ab = F (r_a - r_b)
+            for (int d = 0; d < D; ++d) {
+                g[d] = factor * r[d];
+            }
+            for (int i = 0; i < D; ++i) {
+                const T dv = load<T>(p.v[i], b) - T(va[i]);
+                for (int j = 0; j < D; ++j) {
+                    s.velocity[i][j] = s.velocity[i][j] + volume * dv * g[j];
+                    s.mass[i][j] = s.mass[i][j] + mass * dv * g[j];
+                    if constexpr (with_moment) {
+                        s.moment[i][j] = s.moment[i][j] - volume * g[i] * r[j];
+                    }
+                }
+            }
+        });
+
+        using Matrix = Eigen::Matrix<Real, D, D>;
+        Matrix moment, velocity, mass;
+        for (int i = 0; i < D; ++i) {
+            for (int j = 0; j < D; ++j) {
+                moment(i, j) = total(batch_sums.moment[i][j]) + scalar_sums.moment[i][j];
+                velocity(i, j) = total(batch_sums.velocity[i][j]) + scalar_sums.velocity[i][j];
+                mass(i, j) = total(batch_sums.mass[i][j]) + scalar_sums.mass[i][j];
+            }
+        }
+        const Real shepard = total(batch_sums.shepard) + scalar_sums.shepard;
+        const Matrix l = detail::correction_matrix<D>(Correction, shepard, moment);
+        const Matrix gradient = velocity * l.transpose();
+
+        f.shepard[a] = shepard;
+        if constexpr (with_moment) {
+            for (int k = 0; k < D * D; ++k) {
+                (*f.correction[k])[a] = l(k / D, k % D);
+            }
+        }
+        // v_ab = -(v_b - v_a): d rho/dt = -sum_ij L_ij sum_b m_b (v_b - v_a)_i g_j.
+        f.drho[a] = -(l.array() * mass.array()).sum();
+
+        VelocityGradient<D> grad;
+        for (int i = 0; i < D; ++i) {
+            for (int j = 0; j < D; ++j) {
+                grad[i][j] = gradient(i, j);
+            }
+        }
+        const Real gdot = shear_rate<D>(grad);
+        const Real mu = law.mu_eff(gdot);
+        f.shear_rate[a] = gdot;
+        f.mu_eff[a] = mu;
+        for (int i = 0; i < D; ++i) {
+            for (int j = i; j < D; ++j) {
+                (*f.stress[stress_index<D>(i, j)])[a] = mu * (gradient(i, j) + gradient(j, i));
+            }
+        }
+    });
+}
+
+} // namespace ecc

@@ -1,0 +1,85 @@
+#pragma once
+// The shape every pair loop shares: gather form over the neighbour ranges of a cell grid,
+// xsimd batches over consecutive neighbours and a scalar remainder, both running one body
+// template. A pass writes only its own particle a, so results do not depend on the number
+// of threads; blocks of consecutive (Morton-ordered) cells run under TBB.
+//
+// Candidates beyond the support need no mask: the kernel and its gradient factor are
+// exactly 0 there, and every pair term is a product with one of them.
+#include <type_traits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/aligned_vector.hpp"
+#include "core/real.hpp"
+#include "core/simd.hpp"
+#include "neighbours/cell_grid.hpp"
+
+namespace ecc::pair_loop {
+
+using Batch = simd::RealBatch;
+
+// field[b] as a scalar, or field[b .. b + lanes) as a batch.
+template <class T>
+T load(const AlignedVector<Real>& field, ParticleIndex b) {
+    if constexpr (std::is_same_v<T, Real>) {
+        return field[b];
+    } else {
+        return T::load_unaligned(field.data() + b);
+    }
+}
+
+// Sum of a scalar or of a batch's lanes.
+inline Real total(Real x) {
+    return x;
+}
+inline Real total(const Batch& x) {
+    return xsimd::hadd(x);
+}
+
+// Largest of a scalar or of a batch's lanes (xsimd 8.1 has no horizontal max).
+inline Real largest(Real x) {
+    return x;
+}
+inline Real largest(const Batch& x) {
+    alignas(64) Real lanes[simd::lanes];
+    x.store_aligned(lanes);
+    Real m = lanes[0];
+    for (std::size_t l = 1; l < simd::lanes; ++l) {
+        m = lanes[l] > m || lanes[l] != lanes[l] ? lanes[l] : m; // NaN wins
+    }
+    return m;
+}
+
+// Runs body(T{}, b) for every candidate b of the 3^D cells around `cell`: T = Batch for
+// full batches of consecutive candidates, T = Real for the rest.
+template <int D, class Body>
+void for_each_candidate(const CellGrid<D>& grid, std::size_t cell, Body&& body) {
+    constexpr ParticleIndex lanes = simd::lanes;
+    grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
+        ParticleIndex b = begin;
+        for (; b + lanes <= end; b += lanes) {
+            body(Batch{}, b);
+        }
+        for (; b != end; ++b) {
+            body(Real{}, b);
+        }
+    });
+}
+
+// Runs per_particle(a, cell) for every particle, in parallel blocks of cells.
+template <int D, class PerParticle>
+void for_each_particle(const CellGrid<D>& grid, PerParticle&& per_particle) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, grid.cell_count(), 16),
+                      [&](const tbb::blocked_range<std::size_t>& cells) {
+                          for (std::size_t c = cells.begin(); c != cells.end(); ++c) {
+                              const IndexRange own = grid.particle_range(c);
+                              for (ParticleIndex a = own.begin; a != own.end; ++a) {
+                                  per_particle(a, c);
+                              }
+                          }
+                      });
+}
+
+} // namespace ecc::pair_loop

@@ -1,0 +1,108 @@
+#include "solver/solver_settings.hpp"
+
+#include <fmt/format.h>
+
+namespace ecc {
+
+SolverDefaults default_solver_settings(int dimension) {
+    SolverDefaults d;
+    d.dx = dimension == 2 ? 0.002 : 0.004;
+    d.h_over_dx = dimension == 2 ? 1.3 : 1.5;
+    d.wall_viscosity = dimension == 2 ? 0.55 : 0.2;
+    return d;
+}
+
+void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
+    s.real("dx", d.dx, "m", "initial particle spacing", 1e-5, 1.0)
+        .real("h_over_dx", d.h_over_dx, "", "smoothing length over particle spacing", 1.0, 3.0)
+        .real("t_end", d.t_end, "s", "simulated time to run", 0.0, 1e4)
+        .real("output_interval", d.output_interval, "s", "simulated time between snapshots", 1e-6,
+              1e4)
+        .choice("kernel", d.kernel, {"cubic_spline", "wendland_c2"}, "smoothing kernel")
+        .choice("kernel_correction", "shepard", {"shepard", "gradient", "none"},
+                "kernel correction (model.md section 3)")
+        .real("coef_c", d.coef_c, "", "speed of sound coefficient: c0 = coef_c sqrt(g H_ref)", 1.0,
+              100.0)
+        .real("gravity", 9.81, "m/s^2", "magnitude of gravity (downward)", 0.0, 100.0)
+        .real("artificial_viscosity", d.artificial_viscosity, "", "Monaghan alpha", 0.0, 10.0)
+        .boolean("tensile_correction", true, "Monaghan tensile-instability correction")
+        .real("xsph_epsilon", 0.5, "", "XSPH position smoothing (0: off)", 0.0, 1.0)
+        .integer("density_filter_interval", 30, "steps between Shepard density filters (0: off)", 0,
+                 100000)
+        .real("cfl", 0.2, "", "Courant number C_cfl", 0.01, 1.0)
+        .real("viscous_dt_coefficient", 0.1, "", "alpha_2 of the viscous time-step limit", 1e-3,
+              10.0)
+        .real("neighbour_skin", 0.05, "", "cell-list skin as a fraction of the support 2h", 0.0,
+              1.0)
+        .choice("rheology", d.rheology,
+                {"cross", "bingham_papanastasiou", "herschel_bulkley", "newtonian"},
+                "rheology model (model.md section 2)")
+        .real("rho0", d.rho0, "kg/m^3", "reference density", 1.0, 1e5)
+        .real("mu_B", d.mu_b, "Pa s", "Bingham plastic viscosity (Newtonian: the viscosity)", 0.0,
+              1e6)
+        .real("tau_B", d.tau_b, "Pa", "Bingham yield stress", 1e-9, 1e6)
+        .real("mu0_over_muB", 1000.0, "", "Cross/Papanastasiou rest viscosity over mu_B", 1.0, 1e7)
+        .real("hb_consistency", d.mu_b, "Pa s^n", "Herschel-Bulkley consistency K", 0.0, 1e6)
+        .real("hb_index", 1.0, "", "Herschel-Bulkley flow index n", 0.05, 3.0)
+        .real("wall_viscosity", d.wall_viscosity, "", "wall friction coefficient nu_w", 0.0, 100.0)
+        .real("wall_velocity_gain", 20.0, "", "K of the wall force's eps_u", 0.0, 1000.0)
+        .choice("depth_ramp", "sphysics", {"sphysics", "uniform"}, "wall force depth factor eps_z");
+}
+
+namespace {
+
+template <class E>
+E pick(const std::string& value, std::initializer_list<std::pair<const char*, E>> choices) {
+    for (const auto& [name, e] : choices) {
+        if (value == name) {
+            return e;
+        }
+    }
+    throw std::logic_error("unhandled choice " + value); // the schema admits only these
+}
+
+} // namespace
+
+SolverSettings read_solver_settings(const Config& c, int dimension) {
+    SolverSettings s;
+    s.dimension = dimension;
+    s.dx = c.real("dx");
+    s.h = c.real("h_over_dx") * s.dx;
+    s.t_end = c.real("t_end");
+    s.output_interval = c.real("output_interval");
+    s.kernel = pick<KernelType>(c.text("kernel"), {{"cubic_spline", KernelType::cubic_spline},
+                                                   {"wendland_c2", KernelType::wendland_c2}});
+    s.correction = pick<KernelCorrection>(c.text("kernel_correction"),
+                                          {{"shepard", KernelCorrection::shepard},
+                                           {"gradient", KernelCorrection::gradient},
+                                           {"none", KernelCorrection::none}});
+    s.coef_c = c.real("coef_c");
+    s.gravity = c.real("gravity");
+    s.artificial_viscosity = c.real("artificial_viscosity");
+    s.tensile_correction = c.boolean("tensile_correction");
+    s.xsph_epsilon = c.real("xsph_epsilon");
+    s.density_filter_interval = static_cast<int>(c.integer("density_filter_interval"));
+    s.cfl = c.real("cfl");
+    s.viscous_dt_coefficient = c.real("viscous_dt_coefficient");
+    s.neighbour_skin = c.real("neighbour_skin");
+    s.rheology = pick<RheologyModel>(
+        c.text("rheology"), {{"cross", RheologyModel::cross},
+                             {"bingham_papanastasiou", RheologyModel::bingham_papanastasiou},
+                             {"herschel_bulkley", RheologyModel::herschel_bulkley},
+                             {"newtonian", RheologyModel::newtonian}});
+    RheologyParameters& m = s.material;
+    m.density = c.real("rho0");
+    m.plastic_viscosity = c.real("mu_B");
+    m.yield_stress = c.real("tau_B");
+    m.zero_shear_viscosity = c.real("mu0_over_muB") * m.plastic_viscosity;
+    m.papanastasiou_exponent = (m.zero_shear_viscosity - m.plastic_viscosity) / m.yield_stress;
+    m.consistency = c.real("hb_consistency");
+    m.flow_index = c.real("hb_index");
+    m.power_law_cap = m.zero_shear_viscosity;
+    s.wall_viscosity = c.real("wall_viscosity");
+    s.wall_velocity_gain = c.real("wall_velocity_gain");
+    s.sphysics_depth_ramp = c.text("depth_ramp") == "sphysics";
+    return s;
+}
+
+} // namespace ecc

@@ -1,0 +1,67 @@
+#pragma once
+// The numerical and material settings of a flow run (model.md sections 1-4 and 6), read
+// once from the case's configuration. Every flow case declares these keys (with its own
+// defaults where the case needs them) through add_solver_parameters().
+#include "config/config.hpp"
+#include "config/parameter_schema.hpp"
+#include "core/real.hpp"
+#include "sph/kernels.hpp"
+#include "sph/rheology.hpp"
+
+namespace ecc {
+
+enum class KernelCorrection { shepard, gradient, none };
+
+// Defaults a case may change before the keys are declared (the verification cases use
+// water, other rheologies, other coef_c).
+struct SolverDefaults {
+    Real dx = 0.004;
+    Real h_over_dx = 1.5;
+    Real t_end = 1.0;
+    Real output_interval = 0.1;
+    std::string kernel = "cubic_spline";
+    std::string rheology = "cross";
+    Real rho0 = 2065;
+    Real mu_b = 17;
+    Real tau_b = 165;
+    Real coef_c = 10;
+    Real artificial_viscosity = 0.5;
+    Real wall_viscosity = 0.2;
+};
+
+SolverDefaults default_solver_settings(int dimension);
+
+// Declares the keys: dx, h_over_dx, t_end, output_interval, kernel, kernel_correction,
+// coef_c, gravity, artificial_viscosity, tensile_correction, xsph_epsilon,
+// density_filter_interval, cfl, viscous_dt_coefficient, neighbour_skin, rheology, rho0,
+// mu_B, tau_B, mu0_over_muB, papanastasiou_m, hb_consistency, hb_index, wall_viscosity,
+// wall_velocity_gain, depth_ramp.
+void add_solver_parameters(ParameterSchema& schema, const SolverDefaults& defaults);
+
+struct SolverSettings {
+    int dimension = 3;
+    Real dx = 0;
+    Real h = 0;
+    Real t_end = 0;
+    Real output_interval = 0;
+    KernelType kernel = KernelType::cubic_spline;
+    KernelCorrection correction = KernelCorrection::shepard;
+    Real coef_c = 10;
+    Real gravity = 9.81; // |g|, m/s^2
+    Real artificial_viscosity = 0.5;
+    bool tensile_correction = true;
+    Real xsph_epsilon = 0.5;          // 0: no XSPH
+    int density_filter_interval = 30; // 0: no Shepard density filter
+    Real cfl = 0.2;
+    Real viscous_dt_coefficient = 0.1;
+    Real neighbour_skin = 0.05; // fraction of the support 2h
+    RheologyModel rheology = RheologyModel::cross;
+    RheologyParameters material;
+    Real wall_viscosity = 0.2;
+    Real wall_velocity_gain = 20;
+    bool sphysics_depth_ramp = true;
+};
+
+SolverSettings read_solver_settings(const Config& config, int dimension);
+
+} // namespace ecc

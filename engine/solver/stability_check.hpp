@@ -1,0 +1,35 @@
+#pragma once
+// The checks after every step that stop a run going unstable (a NaN, a density blow-up, a
+// particle through a wall or out of the domain) with a diagnosis naming the particle.
+#include <array>
+#include <optional>
+#include <string>
+
+#include "boundary/boundary_particles.hpp"
+#include "neighbours/cell_grid.hpp"
+#include "particles/particles.hpp"
+
+namespace ecc {
+
+struct Instability {
+    std::string reason; // short, for the summary's status: "stopped: <reason>"
+    std::string detail; // one line naming the particle, its kind, position
+    ParticleIndex particle;
+};
+
+struct StabilityLimits {
+    Real rho0 = 1000;
+    Real min_density_ratio = 0.5;
+    Real max_density_ratio = 2.0;
+};
+
+// The first problem found, scanning particles in index order (deterministic), or nothing.
+// `walls`/`wall_grid`: a particle whose nearest acting boundary particle within the grid's
+// support lies on the fluid side of it (psi < 0) has crossed that wall.
+template <int D>
+std::optional<Instability>
+check_stability(const Particles& fluid, const StabilityLimits& limits,
+                const std::array<Real, D>& lower, const std::array<Real, D>& upper,
+                const BoundaryParticles& walls, const CellGrid<D>& wall_grid);
+
+} // namespace ecc

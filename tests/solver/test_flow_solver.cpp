@@ -1,0 +1,238 @@
+// The WCSPH solver on small scenes: conservation, thread-count independence, the
+// hydrostatic pressure of a settled column, and the stability checks.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "boundary/wall_sampling.hpp"
+#include "scene/lattice_fill.hpp"
+#include "solver/flow_solver.hpp"
+#include "solver/stability_check.hpp"
+
+namespace ecc {
+namespace {
+
+SolverSettings water(int dimension, Real dx) {
+    SolverSettings s;
+    s.dimension = dimension;
+    s.dx = dx;
+    s.h = (dimension == 2 ? 1.3 : 1.5) * dx;
+    s.rheology = RheologyModel::newtonian;
+    s.material.density = 1000;
+    s.material.plastic_viscosity = 1e-3;
+    s.artificial_viscosity = 0.1;
+    s.wall_viscosity = 1e-6;
+    return s;
+}
+
+// A block of fluid in the middle of an empty domain, with random velocities.
+FlowScene<2> free_blob(const SolverSettings& s) {
+    FlowScene<2> scene;
+    scene.fill_height = 0.05;
+    scene.lower = {-0.1, -0.1};
+    scene.upper = {0.15, 0.15};
+    const auto eos = TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, 9.81,
+                                                           scene.fill_height);
+    add_lattice_fill<2>(scene.fluid, {0.0, 0.0}, {0.05, 0.05}, s.dx, 0.05, eos, 0.0);
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<Real> speed(-0.05, 0.05);
+    for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+        scene.fluid.v[0][a] = speed(random);
+        scene.fluid.v[1][a] = speed(random);
+    }
+    scene.body_force = {0, 0};
+    return scene;
+}
+
+TEST(FlowSolver, ConservesMassAndLinearMomentumWithoutKernelCorrection) {
+    SolverSettings s = water(2, 0.0025);
+    s.correction = KernelCorrection::none;
+    FlowSolver<2> solver(free_blob(s), s);
+    auto totals = [&] {
+        const Particles& p = solver.fluid();
+        Real mass = 0, px = 0, py = 0, scale = 0;
+        for (std::size_t a = 0; a < p.size(); ++a) {
+            mass += p.mass[a];
+            px += p.mass[a] * p.v[0][a];
+            py += p.mass[a] * p.v[1][a];
+            scale += p.mass[a] * std::hypot(p.v[0][a], p.v[1][a]);
+        }
+        return std::array<Real, 4>{mass, px, py, scale};
+    };
+    const auto before = totals();
+    for (int k = 0; k < 100; ++k) {
+        solver.step();
+    }
+    ASSERT_FALSE(solver.check_stability());
+    const auto after = totals();
+    // Mass: particle masses never change (re-sorting only permutes them); the sums differ
+    // only by summation order.
+    EXPECT_NEAR(after[0], before[0], 1e-14 * before[0]);
+    // Momentum: every pair term is antisymmetric without correction (model.md section 3),
+    // so only round-off changes the total: 1e-6 of the momentum scale sum m |v|.
+    EXPECT_NEAR(after[1], before[1], 1e-6 * before[3]);
+    EXPECT_NEAR(after[2], before[2], 1e-6 * before[3]);
+}
+
+template <class F>
+std::vector<Real> run_with_threads(int threads, F&& make_solver_and_run) {
+    tbb::global_control control(tbb::global_control::max_allowed_parallelism,
+                                static_cast<std::size_t>(threads));
+    return make_solver_and_run();
+}
+
+// A 3D column in a tank: the same numbers, bit for bit, on 1 and 2 threads.
+TEST(FlowSolver, SameResultOnOneAndTwoThreads3D) {
+    auto run = [] {
+        SolverSettings s = water(3, 0.01);
+        FlowScene<3> scene;
+        scene.fill_height = 0.05;
+        scene.lower = {-0.05, -0.05, -0.05};
+        scene.upper = {0.15, 0.15, 0.15};
+        const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, 9.81, 0.05);
+        add_lattice_fill<3>(scene.fluid, {0.005, 0.005, 0.005}, {0.095, 0.095, 0.055}, s.dx, 0.055,
+                            eos, 9.81);
+        scene.walls.add(sample_open_box_3d({0, 0, 0}, {0.1, 0.1, 0.1}, s.dx), 0);
+        scene.parts.push_back({"tank", MotionSchedule::stationary()});
+        scene.body_force = {0, 0, -9.81};
+        // Start from a disturbed state so that every term is exercised.
+        for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+            scene.fluid.v[0][a] = 0.05 * std::sin(37.0 * a);
+        }
+        FlowSolver<3> solver(std::move(scene), s);
+        for (int k = 0; k < 200; ++k) {
+            solver.step();
+        }
+        std::vector<Real> state;
+        const Particles& p = solver.fluid();
+        for (std::size_t a = 0; a < p.size(); ++a) {
+            for (int d = 0; d < 3; ++d) {
+                state.push_back(p.x[d][a]);
+                state.push_back(p.v[d][a]);
+            }
+            state.push_back(p.rho[a]);
+        }
+        state.push_back(solver.time());
+        return state;
+    };
+    const auto one = run_with_threads(1, run);
+    const auto two = run_with_threads(2, run);
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        ASSERT_EQ(one[i], two[i]) << "value " << i;
+    }
+}
+
+// A settled 2D column: the layer-mean pressure follows rho0 g (H - z) within 5 % below
+// the top three layers (at the surface the relative error of a near-zero pressure is
+// meaningless), and no particle crosses a wall. Scale-free: a 0.1 m column at dx = 4 mm
+// (25 layers), a viscous liquid (mu = 2 Pa s) so it settles within 1 s.
+//
+// Run without kernel correction: with the Shepard correction the wall layers carry
+// 6-14 % less pressure than hydrostatic (the repulsive wall, not the pressure, then holds
+// the bottom layers: README, "Verification status").
+TEST(FlowSolver, HydrostaticPressureOfASettledColumn2D) {
+    SolverSettings s = water(2, 0.004);
+    s.correction = KernelCorrection::none;
+    s.material.plastic_viscosity = 2.0;
+    s.wall_viscosity = 2e-3;
+    const Real width = 0.1, dx = s.dx;
+    FlowScene<2> scene;
+    const Real surface = 25 * dx + 0.5 * dx;
+    scene.fill_height = surface;
+    const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, 9.81, surface);
+    add_lattice_fill<2>(scene.fluid, {0.5 * dx, 0.5 * dx}, {width - 0.5 * dx, surface}, dx, surface,
+                        eos, 9.81);
+    scene.walls.add(sample_open_box_2d({0, 0, 0}, {width, 0.15, 0}, dx), 0);
+    scene.parts.push_back({"tank", MotionSchedule::stationary()});
+    scene.lower = {-0.02, -0.02};
+    scene.upper = {0.12, 0.17};
+    scene.body_force = {0, -9.81};
+    FlowSolver<2> solver(std::move(scene), s);
+    while (solver.time() < 1.0) {
+        solver.step();
+        ASSERT_FALSE(solver.check_stability()) << "step " << solver.steps();
+    }
+
+    const Particles& p = solver.fluid();
+    std::map<long, Real> top;
+    std::map<long, std::pair<Real, int>> layer;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        auto& t = top[std::lround(p.x[0][a] / dx)];
+        t = std::max(t, p.x[1][a]);
+        auto& l = layer[std::lround(p.x[1][a] / dx)];
+        l.first += p.p[a];
+        l.second += 1;
+    }
+    Real measured_surface = 0;
+    for (const auto& [column, z] : top) {
+        measured_surface += z;
+    }
+    measured_surface = measured_surface / static_cast<Real>(top.size()) + 0.5 * dx;
+    int checked = 0;
+    for (const auto& [bin, sum] : layer) {
+        const Real z = static_cast<Real>(bin) * dx;
+        if (measured_surface - z < 3.5 * dx) {
+            continue;
+        }
+        const Real expected = 1000 * 9.81 * (measured_surface - z);
+        EXPECT_NEAR(sum.first / sum.second, expected, 0.05 * expected) << "z = " << z;
+        ++checked;
+    }
+    EXPECT_GE(checked, 20);
+}
+
+TEST(StabilityCheck, NamesTheFirstBadParticle) {
+    const Real dx = 0.01;
+    Particles p(2);
+    for (int i = 0; i < 5; ++i) {
+        const Real x[2] = {0.05 + i * dx, 0.05};
+        p.add(Kind::mortar, x, 1000, 0.1);
+    }
+    BoundaryParticles walls(2);
+    walls.add(sample_segment({0, 0, 0}, {0.2, 0, 0}, dx, {0, 1, 0}), 0);
+    CellGrid<2> grid({-0.1, -0.1}, {0.3, 0.3}, 0.026, 0.001);
+    grid.build(walls);
+    StabilityLimits limits;
+    limits.rho0 = 1000;
+    const std::array<Real, 2> lower = {-0.1, -0.1}, upper = {0.3, 0.3};
+    auto check = [&] { return check_stability<2>(p, limits, lower, upper, walls, grid); };
+    EXPECT_FALSE(check());
+
+    auto find = [&](ParticleIndex id) {
+        return static_cast<std::size_t>(std::find(p.id.begin(), p.id.end(), id) - p.id.begin());
+    };
+    p.rho[find(3)] = 2500;
+    auto problem = check();
+    ASSERT_TRUE(problem);
+    EXPECT_EQ(problem->reason, "density out of range");
+    EXPECT_NE(problem->detail.find("mortar particle"), std::string::npos) << problem->detail;
+    EXPECT_NE(problem->detail.find("(id 3)"), std::string::npos) << problem->detail;
+    p.rho[find(3)] = 1000;
+
+    p.v[1][find(1)] = std::nan("");
+    problem = check();
+    ASSERT_TRUE(problem);
+    EXPECT_EQ(problem->reason, "non-finite state");
+    p.v[1][find(1)] = 0;
+
+    p.x[0][find(4)] = 0.5;
+    problem = check();
+    ASSERT_TRUE(problem);
+    EXPECT_EQ(problem->reason, "particle left the domain");
+    p.x[0][find(4)] = 0.09;
+
+    p.x[1][find(2)] = -0.003; // just below the floor
+    problem = check();
+    ASSERT_TRUE(problem);
+    EXPECT_EQ(problem->reason, "particle crossed a wall");
+    EXPECT_NE(problem->detail.find("-0.003"), std::string::npos) << problem->detail;
+}
+
+} // namespace
+} // namespace ecc
