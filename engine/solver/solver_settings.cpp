@@ -32,8 +32,8 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .real("cfl", 0.2, "", "Courant number C_cfl", 0.01, 1.0)
         .real("viscous_dt_coefficient", 0.1, "", "alpha_2 of the viscous time-step limit", 1e-3,
               10.0)
-        .real("neighbour_skin", 0.05, "", "cell-list skin as a fraction of the support 2h", 0.0,
-              1.0)
+        .real("neighbour_skin", default_skin_fraction, "",
+              "cell-list skin as a fraction of the support 2h", 0.0, 1.0)
         .choice("rheology", d.rheology,
                 {"cross", "bingham_papanastasiou", "herschel_bulkley", "newtonian"},
                 "rheology model (model.md section 2)")

@@ -5,6 +5,7 @@
 #include "config/config.hpp"
 #include "config/parameter_schema.hpp"
 #include "core/real.hpp"
+#include "neighbours/cell_grid.hpp"
 #include "sph/kernels.hpp"
 #include "sph/rheology.hpp"
 
@@ -54,7 +55,7 @@ struct SolverSettings {
     int density_filter_interval = 30; // 0: no Shepard density filter
     Real cfl = 0.2;
     Real viscous_dt_coefficient = 0.1;
-    Real neighbour_skin = 0.05; // fraction of the support 2h
+    Real neighbour_skin = default_skin_fraction; // of the support 2h
     RheologyModel rheology = RheologyModel::cross;
     RheologyParameters material;
     Real wall_viscosity = 0.2;
