@@ -113,6 +113,9 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
             snapshot("unstable_");
             break;
         }
+        if (measurements.after_step) {
+            measurements.after_step(solver);
+        }
         if (solver.time() >= next_output * (1 - 1e-12)) {
             snapshot("");
             record();

@@ -13,11 +13,13 @@
 namespace ecc {
 
 // What a case measures: extra monitor columns (names with units) sampled at every output,
-// and the indices it reports at the end.
+// an observer called after every step (for quantities that need the full time
+// resolution), and the indices it reports at the end. Each may be empty.
 template <int D>
 struct FlowMeasurements {
     std::vector<std::string> columns;
     std::function<std::vector<Real>(const FlowSolver<D>&)> sample;
+    std::function<void(const FlowSolver<D>&)> after_step;
     std::function<void(const FlowSolver<D>&, RunSummary&)> finish;
 };
 
