@@ -7,6 +7,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include "boundary/motion.hpp"
+#include "fibres/link_forces.hpp"
 #include "solver/density_filter.hpp"
 #include "solver/gradient_pass.hpp"
 
@@ -112,6 +113,9 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
             }
         },
         kernel_);
+    if (scene_.fibres) {
+        link_time_step_ = fibre_link_time_step(scene_.fluid, *scene_.fibres);
+    }
     move_to_time(scene_.walls, scene_.parts, 0);
     update_pressure();
     grid_.build(scene_.fluid);
@@ -140,6 +144,9 @@ void FlowSolver<D>::evaluate() {
     rebuild_neighbours_if_needed();
     pair_rate_.resize(scene_.fluid.size());
     passes_();
+    if (scene_.fibres && !scene_.fluid.links.empty()) {
+        add_link_accelerations<D>(scene_.fluid, scene_.fibres->axial_stiffness(), fields_.dv);
+    }
 }
 
 template <int D>
@@ -168,6 +175,7 @@ TimeStep FlowSolver<D>::evaluation_time_step() const {
     TimeStepParameters parameters{settings_.h, settings_.dx, settings_.material.density};
     parameters.cfl = settings_.cfl;
     parameters.viscous_coefficient = settings_.viscous_dt_coefficient;
+    parameters.fibre_link = link_time_step_;
     return compute_time_step(parameters, maxima);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The weakly compressible SPH solver of model.md sections 2-4 and 6: two passes per
-// evaluation (solver/gradient_pass.hpp, solver/force_pass.hpp), the predictor-corrector
+// The weakly compressible SPH solver of model.md sections 2-6: two passes per evaluation
+// (solver/gradient_pass.hpp, solver/force_pass.hpp) plus the fibre link forces
+// (fibres/link_forces.hpp), the predictor-corrector
 // of Monaghan (1989) with two evaluations a step, the adaptive time step, moving
 // boundaries, the Shepard density filter, and the stability checks.
 //
@@ -69,6 +70,7 @@ private:
     CellGrid<D> grid_;
     CellGrid<D> wall_grid_;
     std::function<void()> passes_; // the instantiation for the run's kernel and correction
+    std::optional<FibreLinkTimeStep> link_time_step_;
     AlignedVector<Real> pair_rate_;
     AlignedVector<Real> scratch_;
     Real time_ = 0;

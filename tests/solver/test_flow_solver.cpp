@@ -236,3 +236,65 @@ TEST(StabilityCheck, NamesTheFirstBadParticle) {
 
 } // namespace
 } // namespace ecc
+
+namespace ecc {
+namespace {
+
+// The fibre links enter every evaluation: with fibres, dv differs from the same scene
+// without them by exactly the link accelerations, and a light fibre sets the time step.
+TEST(FlowSolver, FibreLinkForcesEnterTheEvaluation) {
+    SolverSettings s = water(2, 0.0025);
+    auto scene_with_fibre = [&](bool with_fibres) {
+        FlowScene<2> scene = free_blob(s);
+        for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+            scene.fluid.v[0][a] = scene.fluid.v[1][a] = 0;
+        }
+        FibreParameters fibre;
+        fibre.particles_per_fibre = 3;
+        fibre.length = 0.002;
+        // A chain stretched 10 % along x, inside the blob.
+        const Real stretched = 1.1 * fibre.rest_length();
+        ParticleIndex previous = 0;
+        for (int k = 0; k < 3; ++k) {
+            const Real x[2] = {0.02 + k * stretched, 0.0251};
+            const ParticleIndex i = scene.fluid.add(Kind::fibre, x, 1000, 1e-5, 0);
+            if (k > 0) {
+                scene.fluid.links.add(previous, i, fibre.rest_length());
+            }
+            previous = i;
+        }
+        if (with_fibres) {
+            scene.fibres = fibre;
+        }
+        return scene;
+    };
+    FlowSolver<2> with(scene_with_fibre(true), s);
+    FlowSolver<2> without(scene_with_fibre(false), s);
+    with.evaluate();
+    without.evaluate();
+    const FibreParameters fibre = *with.scene().fibres;
+    const Real tension = fibre.axial_stiffness() * 0.1; // EA (r/r0 - 1)
+    const Particles& p = with.fluid();
+    const Particles& q = without.fluid();
+    int checked = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        if (p.kind[a] != Kind::fibre) {
+            continue;
+        }
+        // Both solvers sorted the same particles the same way.
+        ASSERT_EQ(p.id[a], q.id[a]);
+        const Real expected = p.id[a] == p.size() - 3   ? tension / p.mass[a]  // first: pulled +x
+                              : p.id[a] == p.size() - 1 ? -tension / p.mass[a] // last: pulled -x
+                                                        : 0.0;                 // middle: balanced
+        const Real difference = (*with.fields().dv[0])[a] - (*without.fields().dv[0])[a];
+        EXPECT_NEAR(difference, expected, 1e-9 * tension / p.mass[a]) << "id " << p.id[a];
+        EXPECT_EQ((*with.fields().dv[1])[a], (*without.fields().dv[1])[a]);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 3);
+    with.step();
+    EXPECT_EQ(with.limited_by(), TimeStepCriterion::fibre_link);
+}
+
+} // namespace
+} // namespace ecc
