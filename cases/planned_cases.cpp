@@ -13,7 +13,6 @@ const bool planned_registered = [] {
              {"poiseuille-2d", "Verification: Newtonian flow between plates", solver},
              {"bingham-poiseuille-2d", "Verification: Cross-model flow between plates", solver},
              {"couette-2d", "Verification: imposed simple shear", solver},
-             {"dambreak-3d", "Verification: DualSPHysics dam break with obstacle", solver},
              {"slump-mini-2d", "Mini slump cone, 2D", fresh_ecc},
              {"slump-2d", "Slump cone, 2D", fresh_ecc},
              {"slump-mini", "Mini slump cone, 3D", fresh_ecc},
