@@ -35,6 +35,20 @@ void report_error(std::string_view message) {
     fmt::print(stderr, "ecc_engine: error: {}\n", message);
 }
 
+// Runs a command, turning the user-facing errors into their one line and exit status.
+template <class Command>
+int reporting_errors(Command&& command) {
+    try {
+        return command();
+    } catch (const InputError& e) {
+        report_error(e.what());
+        return exit_bad_input;
+    } catch (const OutputError& e) {
+        report_error(e.what());
+        return exit_output;
+    }
+}
+
 } // namespace
 
 int run_command_line(int argc, char** argv) {
@@ -113,7 +127,7 @@ int run_command_line(int argc, char** argv) {
     }
 
     if (bridging_command->parsed()) {
-        try {
+        return reporting_errors([&] {
             const AngleRangeDeg range = parse_angle_range(angles);
             bridging.theta_min_deg = range.min;
             bridging.theta_max_deg = range.max;
@@ -124,29 +138,17 @@ int run_command_line(int argc, char** argv) {
             bridging.snubbing = snubbing;
             bridging.slip_hardening = slip_hardening;
             return run_bridging_command(bridging);
-        } catch (const InputError& e) {
-            report_error(e.what());
-            return exit_bad_input;
-        } catch (const OutputError& e) {
-            report_error(e.what());
-            return exit_output;
-        }
+        });
     }
     if (analyse_command->parsed()) {
-        try {
+        return reporting_errors([&] {
             analyse.run_dir = analyse_run_dir;
             if (box_option->count() > 0) {
                 analyse.box = parse_specimen_box(analyse_box);
             }
             analyse.out_dir = analyse_out;
             return run_analyse_command(analyse);
-        } catch (const InputError& e) {
-            report_error(e.what());
-            return exit_bad_input;
-        } catch (const OutputError& e) {
-            report_error(e.what());
-            return exit_output;
-        }
+        });
     }
     if (list) {
         list_cases();
@@ -166,15 +168,7 @@ int run_command_line(int argc, char** argv) {
         return exit_bad_input;
     }
 
-    try {
-        return run_case(request);
-    } catch (const InputError& e) {
-        report_error(e.what());
-        return exit_bad_input;
-    } catch (const OutputError& e) {
-        report_error(e.what());
-        return exit_output;
-    }
+    return reporting_errors([&] { return run_case(request); });
 }
 
 } // namespace ecc

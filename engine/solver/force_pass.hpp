@@ -88,14 +88,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         detail::ForceSums<D, Real> scalar_sums;
         pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
             using T = decltype(t);
-            auto& s = [&]() -> auto& {
-                if constexpr (std::is_same_v<T, Real>) {
-                    return scalar_sums;
-                } else {
-                    return batch_sums;
-                }
-            }
-            ();
+            auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
             std::array<T, D> r, dv;
             T r2(0), v_dot_r(0);
             for (int d = 0; d < D; ++d) {

@@ -84,14 +84,7 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid, con
         detail::GradientSums<D, Real> scalar_sums;
         pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
             using T = decltype(t);
-            auto& s = [&]() -> auto& {
-                if constexpr (std::is_same_v<T, Real>) {
-                    return scalar_sums;
-                } else {
-                    return batch_sums;
-                }
-            }
-            ();
+            auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
             std::array<T, D> r;
             T r2(0);
             for (int d = 0; d < D; ++d) {

@@ -52,6 +52,16 @@ inline Real largest(const Batch& x) {
     return m;
 }
 
+// The accumulator of a pair body's lane type: `batch` for T = Batch, `scalar` for T = Real.
+template <class T, class BatchSums, class ScalarSums>
+auto& sums_for(BatchSums& batch, ScalarSums& scalar) {
+    if constexpr (std::is_same_v<T, Real>) {
+        return scalar;
+    } else {
+        return batch;
+    }
+}
+
 // Runs body(T{}, b) for every candidate b of the 3^D cells around `cell`: T = Batch for
 // full batches of consecutive candidates, T = Real for the rest.
 template <int D, class Body>
