@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "fibres/fibre_statistics.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_table.hpp"
 #include "io/particle_snapshot.hpp"
@@ -75,6 +76,11 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
     PvdIndex index;
     std::vector<std::string> columns = {"time_s",           "dt_s",          "step",
                                         "kinetic_energy_J", "max_speed_m_s", "dt_limit"};
+    const bool with_fibres = !solver.fluid().links.empty();
+    if (with_fibres) { // the fibres' shape over time (bridging.md section 1)
+        const auto fibre_columns = fibre_monitor_columns();
+        columns.insert(columns.end(), fibre_columns.begin(), fibre_columns.end());
+    }
     columns.insert(columns.end(), measurements.columns.begin(), measurements.columns.end());
     CsvTable monitors(columns);
 
@@ -89,6 +95,10 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
         std::vector<double> row = {
             solver.time(), solver.dt(), static_cast<double>(solver.steps()),
             energy,        speed,       static_cast<double>(solver.limited_by())};
+        if (with_fibres) {
+            const auto shape = fibre_monitor_values(fibre_shape_report(solver.fluid()).statistics);
+            row.insert(row.end(), shape.begin(), shape.end());
+        }
         if (measurements.sample) {
             const auto extra = measurements.sample(solver);
             row.insert(row.end(), extra.begin(), extra.end());
@@ -142,6 +152,12 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
     summary.steps = solver.steps();
     summary.simulated_time_s = solver.time();
     summary.indices["neighbour_rebuilds"] = static_cast<double>(solver.neighbour_rebuilds());
+    if (with_fibres) { // each fibre's shape at the end, and the means
+        const FibreShapeReport report = fibre_shape_report(solver.fluid());
+        fibre_shape_table(report).write(context.out_dir / "fibres.csv");
+        summary.indices["fibre_bending_ratio_mean"] = report.statistics.bending_ratio_mean;
+        summary.indices["fibre_end_to_end_ratio_mean"] = report.statistics.end_to_end_ratio_mean;
+    }
     if (measurements.finish && summary.status == "ok") {
         measurements.finish(solver, summary);
     }

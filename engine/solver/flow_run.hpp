@@ -25,7 +25,8 @@ struct FlowMeasurements {
 
 // Runs to settings.t_end. Writes snapshots/step_NNNNNN.vtu + snapshots.pvd every
 // output_interval of simulated time, monitors.csv (time_s, dt_s, step, kinetic_energy_J,
-// max_speed_m_s, dt_limit, then the case's columns) and fills the summary. On instability
+// max_speed_m_s, dt_limit, with fibres their shape statistics, then the case's columns),
+// with fibres fibres.csv (each fibre's shape at the end), and fills the summary. On instability
 // it writes the offending state as snapshots/unstable_step_NNNNNN.vtu, logs the particle,
 // and sets status "stopped: <reason>".
 template <int D>

@@ -298,3 +298,49 @@ TEST(FlowSolver, FibreLinkForcesEnterTheEvaluation) {
 
 } // namespace
 } // namespace ecc
+
+namespace ecc {
+namespace {
+
+// Imposed simple shear v = (gamma y, 0) on a lattice: with the gradient correction the
+// strain-rate pass is exact for a linear field, so the interior particles (support inside
+// the block) get gdot = gamma and mu_eff = mu_Cross(gamma) to round-off (1e-5 relative
+// leaves ample room for the ~1e-13 of the 3x3 inverse and the sums).
+TEST(FlowSolver, StrainRatePassGivesTheImposedShearRate) {
+    SolverSettings s = water(2, 0.002);
+    s.correction = KernelCorrection::gradient;
+    s.rheology = RheologyModel::cross;
+    s.material = RheologyParameters{};
+    const Real gamma = 3.0; // 1/s
+    FlowScene<2> scene;
+    scene.fill_height = 0.04;
+    scene.lower = {-0.01, -0.01};
+    scene.upper = {0.05, 0.05};
+    const auto eos = TaitEquationOfState::from_fill_height(2065, s.coef_c, 9.81, 0.04);
+    add_lattice_fill<2>(scene.fluid, {0, 0}, {0.04, 0.04}, s.dx, 0.04, eos, 0.0);
+    for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+        scene.fluid.v[0][a] = gamma * scene.fluid.x[1][a];
+    }
+    FlowSolver<2> solver(std::move(scene), s);
+    solver.evaluate();
+    const CrossRheology cross(s.material);
+    const Particles& p = solver.fluid();
+    int interior = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        const Real inset = 2 * s.h + 1e-9;
+        if (p.x[0][a] < inset || p.x[0][a] > 0.04 - inset || p.x[1][a] < inset ||
+            p.x[1][a] > 0.04 - inset) {
+            continue;
+        }
+        ++interior;
+        EXPECT_NEAR(solver.fields().shear_rate[a], gamma, 1e-5 * gamma);
+        EXPECT_NEAR(solver.fields().mu_eff[a], cross.mu_eff(gamma), 1e-5 * cross.mu_eff(gamma));
+        // tau_xy = mu_eff gamma; tau_xx = tau_yy = 0 (to the round-off of the gradient).
+        const Real tau_xy = (*solver.fields().stress[stress_index<2>(0, 1)])[a];
+        EXPECT_NEAR(tau_xy, cross.mu_eff(gamma) * gamma, 1e-5 * cross.mu_eff(gamma) * gamma);
+    }
+    EXPECT_GT(interior, 100);
+}
+
+} // namespace
+} // namespace ecc
