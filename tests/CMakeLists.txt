@@ -1,8 +1,11 @@
 include(GoogleTest)
 
 # One GoogleTest executable per folder: tests/<area>/*.cpp -> test_<area>.
-# Tests in tests/validation/ are long runs: label "validation", outside the default set
-# (the test presets exclude that label; run them with `ctest --preset validation`).
+# Labels: tests/validation/ holds long runs, label "validation", outside the default set
+# (run them with `ctest --preset validation`); tests/verification/ holds solver runs of a
+# few seconds, label "verification": in the default set, left out by the sanitizer preset
+# (they take minutes under ASan and add no coverage the short solver tests lack); the rest
+# is "unit".
 function(ecc_test_folder area)
     file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(NOT _sources)
@@ -17,8 +20,8 @@ function(ecc_test_folder area)
         ECC_PYTHON_EXE="${Python3_EXECUTABLE}"
         ECC_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_dependencies(${_target} ecc_engine)
-    if(area STREQUAL "validation")
-        set(_label validation)
+    if(area STREQUAL "validation" OR area STREQUAL "verification")
+        set(_label ${area})
     else()
         set(_label unit)
     endif()

@@ -12,23 +12,13 @@
 #include "boundary/wall_sampling.hpp"
 #include "scene/lattice_fill.hpp"
 #include "solver/flow_solver.hpp"
+#include "solver/solver_test_support.hpp"
 #include "solver/stability_check.hpp"
 
 namespace ecc {
 namespace {
 
-SolverSettings water(int dimension, Real dx) {
-    SolverSettings s;
-    s.dimension = dimension;
-    s.dx = dx;
-    s.h = (dimension == 2 ? 1.3 : 1.5) * dx;
-    s.rheology = RheologyModel::newtonian;
-    s.material.density = 1000;
-    s.material.plastic_viscosity = 1e-3;
-    s.artificial_viscosity = 0.1;
-    s.wall_viscosity = 1e-6;
-    return s;
-}
+using test::water;
 
 // A block of fluid in the middle of an empty domain, with random velocities.
 FlowScene<2> free_blob(const SolverSettings& s) {
@@ -95,7 +85,7 @@ TEST(FlowSolver, SameResultOnOneAndTwoThreads3D) {
         scene.lower = {-0.05, -0.05, -0.05};
         scene.upper = {0.15, 0.15, 0.15};
         const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, 9.81, 0.05);
-        add_lattice_fill<3>(scene.fluid, {0.005, 0.005, 0.005}, {0.095, 0.095, 0.055}, s.dx, 0.055,
+        add_lattice_fill<3>(scene.fluid, {0.005, 0.005, 0.005}, {0.075, 0.075, 0.045}, s.dx, 0.045,
                             eos, 9.81);
         scene.walls.add(sample_open_box_3d({0, 0, 0}, {0.1, 0.1, 0.1}, s.dx), 0);
         scene.parts.push_back({"tank", MotionSchedule::stationary()});
@@ -126,65 +116,6 @@ TEST(FlowSolver, SameResultOnOneAndTwoThreads3D) {
     for (std::size_t i = 0; i < one.size(); ++i) {
         ASSERT_EQ(one[i], two[i]) << "value " << i;
     }
-}
-
-// A settled 2D column: the layer-mean pressure follows rho0 g (H - z) within 5 % below
-// the top three layers (at the surface the relative error of a near-zero pressure is
-// meaningless), and no particle crosses a wall. Scale-free: a 0.1 m column at dx = 4 mm
-// (25 layers), a viscous liquid (mu = 2 Pa s) so it settles within 1 s.
-//
-// Run without kernel correction: with the Shepard correction the wall layers carry
-// 6-14 % less pressure than hydrostatic (the repulsive wall, not the pressure, then holds
-// the bottom layers: README, "Verification status").
-TEST(FlowSolver, HydrostaticPressureOfASettledColumn2D) {
-    SolverSettings s = water(2, 0.004);
-    s.correction = KernelCorrection::none;
-    s.material.plastic_viscosity = 2.0;
-    s.wall_viscosity = 2e-3;
-    const Real width = 0.1, dx = s.dx;
-    FlowScene<2> scene;
-    const Real surface = 25 * dx + 0.5 * dx;
-    scene.fill_height = surface;
-    const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, 9.81, surface);
-    add_lattice_fill<2>(scene.fluid, {0.5 * dx, 0.5 * dx}, {width - 0.5 * dx, surface}, dx, surface,
-                        eos, 9.81);
-    scene.walls.add(sample_open_box_2d({0, 0, 0}, {width, 0.15, 0}, dx), 0);
-    scene.parts.push_back({"tank", MotionSchedule::stationary()});
-    scene.lower = {-0.02, -0.02};
-    scene.upper = {0.12, 0.17};
-    scene.body_force = {0, -9.81};
-    FlowSolver<2> solver(std::move(scene), s);
-    while (solver.time() < 1.0) {
-        solver.step();
-        ASSERT_FALSE(solver.check_stability()) << "step " << solver.steps();
-    }
-
-    const Particles& p = solver.fluid();
-    std::map<long, Real> top;
-    std::map<long, std::pair<Real, int>> layer;
-    for (std::size_t a = 0; a < p.size(); ++a) {
-        auto& t = top[std::lround(p.x[0][a] / dx)];
-        t = std::max(t, p.x[1][a]);
-        auto& l = layer[std::lround(p.x[1][a] / dx)];
-        l.first += p.p[a];
-        l.second += 1;
-    }
-    Real measured_surface = 0;
-    for (const auto& [column, z] : top) {
-        measured_surface += z;
-    }
-    measured_surface = measured_surface / static_cast<Real>(top.size()) + 0.5 * dx;
-    int checked = 0;
-    for (const auto& [bin, sum] : layer) {
-        const Real z = static_cast<Real>(bin) * dx;
-        if (measured_surface - z < 3.5 * dx) {
-            continue;
-        }
-        const Real expected = 1000 * 9.81 * (measured_surface - z);
-        EXPECT_NEAR(sum.first / sum.second, expected, 0.05 * expected) << "z = " << z;
-        ++checked;
-    }
-    EXPECT_GE(checked, 20);
 }
 
 TEST(StabilityCheck, NamesTheFirstBadParticle) {

@@ -1,0 +1,78 @@
+// Verification runs of the solver that take seconds in a Release build (minutes under the
+// sanitizers, whose preset leaves the label `verification` out).
+#include <cmath>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "boundary/wall_sampling.hpp"
+#include "scene/lattice_fill.hpp"
+#include "solver/flow_solver.hpp"
+#include "solver/solver_test_support.hpp"
+
+namespace ecc {
+namespace {
+
+using test::water;
+
+// A settled 2D column: the layer-mean pressure follows rho0 g (H - z) within 5 % below
+// the top three layers (at the surface the relative error of a near-zero pressure is
+// meaningless), and no particle crosses a wall. Scale-free: a 0.1 m column at dx = 4 mm
+// (25 layers), a viscous liquid (mu = 2 Pa s) so it settles within 1 s.
+//
+// Run without kernel correction: with the Shepard correction the wall layers carry
+// 6-14 % less pressure than hydrostatic (the repulsive wall, not the pressure, then holds
+// the bottom layers: README, "Verification status").
+TEST(FlowSolver, HydrostaticPressureOfASettledColumn2D) {
+    SolverSettings s = water(2, 0.004);
+    s.correction = KernelCorrection::none;
+    s.material.plastic_viscosity = 2.0;
+    s.wall_viscosity = 2e-3;
+    const Real width = 0.1, dx = s.dx;
+    FlowScene<2> scene;
+    const Real surface = 25 * dx + 0.5 * dx;
+    scene.fill_height = surface;
+    const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, 9.81, surface);
+    add_lattice_fill<2>(scene.fluid, {0.5 * dx, 0.5 * dx}, {width - 0.5 * dx, surface}, dx, surface,
+                        eos, 9.81);
+    scene.walls.add(sample_open_box_2d({0, 0, 0}, {width, 0.15, 0}, dx), 0);
+    scene.parts.push_back({"tank", MotionSchedule::stationary()});
+    scene.lower = {-0.02, -0.02};
+    scene.upper = {0.12, 0.17};
+    scene.body_force = {0, -9.81};
+    FlowSolver<2> solver(std::move(scene), s);
+    while (solver.time() < 1.0) {
+        solver.step();
+        ASSERT_FALSE(solver.check_stability()) << "step " << solver.steps();
+    }
+
+    const Particles& p = solver.fluid();
+    std::map<long, Real> top;
+    std::map<long, std::pair<Real, int>> layer;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        auto& t = top[std::lround(p.x[0][a] / dx)];
+        t = std::max(t, p.x[1][a]);
+        auto& l = layer[std::lround(p.x[1][a] / dx)];
+        l.first += p.p[a];
+        l.second += 1;
+    }
+    Real measured_surface = 0;
+    for (const auto& [column, z] : top) {
+        measured_surface += z;
+    }
+    measured_surface = measured_surface / static_cast<Real>(top.size()) + 0.5 * dx;
+    int checked = 0;
+    for (const auto& [bin, sum] : layer) {
+        const Real z = static_cast<Real>(bin) * dx;
+        if (measured_surface - z < 3.5 * dx) {
+            continue;
+        }
+        const Real expected = 1000 * 9.81 * (measured_surface - z);
+        EXPECT_NEAR(sum.first / sum.second, expected, 0.05 * expected) << "z = " << z;
+        ++checked;
+    }
+    EXPECT_GE(checked, 20);
+}
+
+} // namespace
+} // namespace ecc
