@@ -7,12 +7,12 @@ namespace ecc {
 namespace {
 
 const bool planned_registered = [] {
-    const std::string solver = "the WCSPH solver";
-    const std::string fresh_ecc = "the WCSPH solver, flexible fibres and the case geometry";
+    const std::string periodic = "periodic boundaries in the solver";
+    const std::string fresh_ecc = "its geometry, moving parts, monitors and indices";
     for (PlannedCase c : std::vector<PlannedCase>{
-             {"poiseuille-2d", "Verification: Newtonian flow between plates", solver},
-             {"bingham-poiseuille-2d", "Verification: Cross-model flow between plates", solver},
-             {"couette-2d", "Verification: imposed simple shear", solver},
+             {"poiseuille-2d", "Verification: Newtonian flow between plates", periodic},
+             {"bingham-poiseuille-2d", "Verification: Cross-model flow between plates", periodic},
+             {"couette-2d", "Verification: imposed simple shear", periodic},
              {"slump-mini-2d", "Mini slump cone, 2D", fresh_ecc},
              {"slump-2d", "Slump cone, 2D", fresh_ecc},
              {"slump-mini", "Mini slump cone, 3D", fresh_ecc},
