@@ -8,10 +8,10 @@
 // max_speed_m_s (at the end) and max_speed_over_sqrt_gH.
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "app/case_registry.hpp"
 #include "boundary/wall_sampling.hpp"
+#include "measure/hydrostatic_pressure.hpp"
 #include "scene/lattice_fill.hpp"
 #include "solver/flow_run.hpp"
 
@@ -29,6 +29,9 @@ ParameterSchema hydrostatic_parameters() {
     // A viscous liquid settles in a fraction of the time water needs; the hydrostatic
     // answer does not depend on the viscosity.
     d.mu_b = 2.0;
+    // Wall friction as the liquid's own kinematic viscosity (the ECC default 0.55 m^2/s is
+    // calibrated for fresh mortar and is unstable at a water column's acoustic time step).
+    d.wall_viscosity = d.mu_b / d.rho0;
     d.artificial_viscosity = 0.1;
     ParameterSchema s;
     add_solver_parameters(s, d);
@@ -74,40 +77,14 @@ FlowScene<D> hydrostatic_scene(const Config& c, const SolverSettings& s) {
     return scene;
 }
 
-// Layer-mean pressure error below the top three layers, against the measured surface.
+// The largest layer-mean pressure error below the top three layers.
 template <int D>
 Real pressure_error(const FlowSolver<D>& solver) {
-    const Particles& p = solver.fluid();
-    const Real dx = solver.settings().dx;
-    const Real rho_g = solver.settings().material.density * solver.settings().gravity;
-    std::map<long, Real> column_top;            // by horizontal lattice column
-    std::map<long, std::pair<Real, int>> layer; // by height bin: pressure sum, count
-    for (std::size_t a = 0; a < p.size(); ++a) {
-        long column = 0;
-        for (int d = 0; d < D - 1; ++d) {
-            column = column * 100000 + std::lround(p.x[d][a] / dx);
-        }
-        auto [it, fresh] = column_top.try_emplace(column, p.x[D - 1][a]);
-        if (!fresh) {
-            it->second = std::max(it->second, p.x[D - 1][a]);
-        }
-        auto& bin = layer[std::lround(p.x[D - 1][a] / dx)];
-        bin.first += p.p[a];
-        bin.second += 1;
-    }
-    Real surface = 0;
-    for (const auto& [column, top] : column_top) {
-        surface += top;
-    }
-    surface = surface / static_cast<Real>(column_top.size()) + 0.5 * dx;
+    const SolverSettings& s = solver.settings();
     Real worst = 0;
-    for (const auto& [bin, sum] : layer) {
-        const Real z = static_cast<Real>(bin) * dx;
-        if (surface - z < 3.5 * dx) {
-            continue;
-        }
-        const Real expected = rho_g * (surface - z);
-        worst = std::max(worst, std::abs(sum.first / sum.second - expected) / expected);
+    for (const PressureLayer& layer :
+         hydrostatic_layers<D>(solver.fluid(), s.dx, s.material.density * s.gravity)) {
+        worst = std::max(worst, layer.relative_error());
     }
     return worst;
 }

@@ -1,11 +1,11 @@
 // Verification runs of the solver that take seconds in a Release build (minutes under the
 // sanitizers, whose preset leaves the label `verification` out).
 #include <cmath>
-#include <map>
 
 #include <gtest/gtest.h>
 
 #include "boundary/wall_sampling.hpp"
+#include "measure/hydrostatic_pressure.hpp"
 #include "scene/lattice_fill.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/solver_test_support.hpp"
@@ -46,29 +46,9 @@ TEST(FlowSolver, HydrostaticPressureOfASettledColumn2D) {
         ASSERT_FALSE(solver.check_stability()) << "step " << solver.steps();
     }
 
-    const Particles& p = solver.fluid();
-    std::map<long, Real> top;
-    std::map<long, std::pair<Real, int>> layer;
-    for (std::size_t a = 0; a < p.size(); ++a) {
-        auto& t = top[std::lround(p.x[0][a] / dx)];
-        t = std::max(t, p.x[1][a]);
-        auto& l = layer[std::lround(p.x[1][a] / dx)];
-        l.first += p.p[a];
-        l.second += 1;
-    }
-    Real measured_surface = 0;
-    for (const auto& [column, z] : top) {
-        measured_surface += z;
-    }
-    measured_surface = measured_surface / static_cast<Real>(top.size()) + 0.5 * dx;
     int checked = 0;
-    for (const auto& [bin, sum] : layer) {
-        const Real z = static_cast<Real>(bin) * dx;
-        if (measured_surface - z < 3.5 * dx) {
-            continue;
-        }
-        const Real expected = 1000 * 9.81 * (measured_surface - z);
-        EXPECT_NEAR(sum.first / sum.second, expected, 0.05 * expected) << "z = " << z;
+    for (const PressureLayer& layer : hydrostatic_layers<2>(solver.fluid(), dx, 1000 * 9.81)) {
+        EXPECT_NEAR(layer.mean, layer.expected, 0.05 * layer.expected) << "z = " << layer.z;
         ++checked;
     }
     EXPECT_GE(checked, 20);
