@@ -50,6 +50,14 @@ nlohmann::ordered_json RunSummary::to_json() const {
     for (const auto& [name, value] : indices) {
         j["indices"][name] = value;
     }
+    if (const double timed = phases.total(); timed > 0) {
+        j["phases"] = nlohmann::ordered_json::object();
+        for (std::size_t k = 0; k < phase_count; ++k) {
+            const auto phase = static_cast<Phase>(k);
+            j["phases"][std::string(to_string(phase))] = {{"seconds", phases.seconds(phase)},
+                                                          {"share", phases.seconds(phase) / timed}};
+        }
+    }
     return j;
 }
 

@@ -2,7 +2,8 @@
 // RunSummary: the JSON record of one run (summary.json). Its key names are a public
 // interface read by scripts: "case", "dimension", "particles" {"mortar", "fibre",
 // "boundary", "fibres"}, "dx", "h", "steps", "simulated_time_s", "wall_time_s",
-// "threads", "particle_steps_per_s", "status", "indices", plus "engine_version".
+// "threads", "particle_steps_per_s", "status", "indices", plus "engine_version" and, for
+// runs that step, "phases" {name: {"seconds", "share"}} (share of the timed phases' sum).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -10,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/phase_times.hpp"
 #include "particles/particles.hpp"
 
 namespace ecc {
@@ -36,6 +38,7 @@ struct RunSummary {
     double particle_steps_per_s = 0;
     std::string status = "ok";             // "ok", "stopped: <reason>", "interrupted"
     std::map<std::string, double> indices; // the case's results, by name
+    PhaseTimes phases;                     // wall time per phase (flow cases)
 
     // Keys in the order above. A non-finite number is written as null.
     nlohmann::ordered_json to_json() const;

@@ -84,13 +84,16 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
     columns.insert(columns.end(), measurements.columns.begin(), measurements.columns.end());
     CsvTable monitors(columns);
 
+    PhaseTimes output_times;
     auto snapshot = [&](const std::string& prefix) {
+        ScopedPhase timed(output_times, Phase::output);
         const std::string name = fmt::format("{}step_{:06d}.vtu", prefix, solver.steps());
         write_flow_snapshot(snapshots / name, solver);
         index.add(solver.time(), std::filesystem::path("snapshots") / name);
         index.write(context.out_dir / "snapshots.pvd");
     };
     auto record = [&] {
+        ScopedPhase timed(output_times, Phase::output);
         const auto [energy, speed] = kinetic_energy_and_max_speed<D>(solver.fluid());
         std::vector<double> row = {
             solver.time(), solver.dt(), static_cast<double>(solver.steps()),
@@ -148,6 +151,14 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
     if (!output_is_current && summary.status == "ok") {
         snapshot("");
         record();
+    }
+    summary.phases = solver.phase_times();
+    summary.phases.add(Phase::output, output_times.seconds(Phase::output));
+    for (std::size_t k = 0; k < phase_count; ++k) {
+        const auto phase = static_cast<Phase>(k);
+        spdlog::info("phase {:<16} {:10.3f} s  {:5.1f} %", to_string(phase),
+                     summary.phases.seconds(phase),
+                     100 * summary.phases.seconds(phase) / summary.phases.total());
     }
     summary.steps = solver.steps();
     summary.simulated_time_s = solver.time();

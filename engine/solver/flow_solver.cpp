@@ -89,15 +89,18 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
         [&](const auto& w) {
             auto bind = [&]<KernelCorrection C>() {
                 passes_ = [this, w] {
-                    std::visit(
-                        [&](const auto& law) {
-                            gradient_pass<D, std::decay_t<decltype(w)>, C>(scene_.fluid, fields_,
-                                                                           grid_, w, law);
-                        },
-                        rheology_);
-                    force_pass<D, std::decay_t<decltype(w)>, C>(scene_.fluid, fields_, grid_,
-                                                                scene_.walls, wall_grid_, w,
-                                                                models_, pair_rate_);
+                    using Kernel = std::decay_t<decltype(w)>;
+                    {
+                        ScopedPhase timed(phase_times_, Phase::gradient_pass);
+                        std::visit(
+                            [&](const auto& law) {
+                                gradient_pass<D, Kernel, C>(scene_.fluid, fields_, grid_, w, law);
+                            },
+                            rheology_);
+                    }
+                    ScopedPhase timed(phase_times_, Phase::force_pass);
+                    force_pass<D, Kernel, C>(scene_.fluid, fields_, grid_, scene_.walls, wall_grid_,
+                                             w, models_, pair_rate_);
                 };
             };
             switch (settings_.correction) {
@@ -130,6 +133,7 @@ void FlowSolver<D>::update_pressure() {
 
 template <int D>
 void FlowSolver<D>::rebuild_neighbours_if_needed() {
+    ScopedPhase timed(phase_times_, Phase::neighbours);
     if (grid_.needs_rebuild(scene_.fluid)) {
         grid_.build(scene_.fluid);
         ++rebuilds_;
@@ -145,6 +149,7 @@ void FlowSolver<D>::evaluate() {
     pair_rate_.resize(scene_.fluid.size());
     passes_();
     if (scene_.fibres && !scene_.fluid.links.empty()) {
+        ScopedPhase timed(phase_times_, Phase::link_forces);
         add_link_accelerations<D>(scene_.fluid, scene_.fibres->axial_stiffness(), fields_.dv);
     }
 }
@@ -185,49 +190,57 @@ void FlowSolver<D>::step() {
     FluidFields<D>& f = fields_;
 
     evaluate(); // rates at t^n
-    const TimeStep first = evaluation_time_step();
-    if (steps_ == 0) {
-        dt_ = first.dt;
-        limited_by_ = first.limited_by;
-    }
-    const Real dt = dt_;
-
-    // Predict to t^n + dt/2 from the rates at t^n.
-    parallel_over(p.size(), [&](std::size_t a) {
-        f.rho_start[a] = p.rho[a];
-        p.rho[a] += 0.5 * dt * f.drho[a];
-        for (int d = 0; d < D; ++d) {
-            (*f.v_start[d])[a] = p.v[d][a];
-            (*f.x_start[d])[a] = p.x[d][a];
-            p.v[d][a] += 0.5 * dt * (*f.dv[d])[a];
-            p.x[d][a] += 0.5 * dt * (*f.dx[d])[a];
+    TimeStep first{};
+    const Real dt = [&] {
+        ScopedPhase timed(phase_times_, Phase::integration);
+        first = evaluation_time_step();
+        if (steps_ == 0) {
+            dt_ = first.dt;
+            limited_by_ = first.limited_by;
         }
-    });
-    update_pressure();
-    move_to_time(scene_.walls, scene_.parts, time_ + 0.5 * dt);
+        // Predict to t^n + dt/2 from the rates at t^n.
+        const Real half = 0.5 * dt_;
+        parallel_over(p.size(), [&](std::size_t a) {
+            f.rho_start[a] = p.rho[a];
+            p.rho[a] += half * f.drho[a];
+            for (int d = 0; d < D; ++d) {
+                (*f.v_start[d])[a] = p.v[d][a];
+                (*f.x_start[d])[a] = p.x[d][a];
+                p.v[d][a] += half * (*f.dv[d])[a];
+                p.x[d][a] += half * (*f.dx[d])[a];
+            }
+        });
+        update_pressure();
+        move_to_time(scene_.walls, scene_.parts, time_ + half);
+        return dt_;
+    }();
 
     evaluate(); // rates at the predicted half step
-    const TimeStep second = evaluation_time_step();
-
-    // Correct to t^n + dt/2 with those rates, then phi^(n+1) = 2 phi^(n+1/2) - phi^n,
-    // that is phi^n + dt * rate*.
-    parallel_over(p.size(), [&](std::size_t a) {
-        p.rho[a] = f.rho_start[a] + dt * f.drho[a];
-        for (int d = 0; d < D; ++d) {
-            p.v[d][a] = (*f.v_start[d])[a] + dt * (*f.dv[d])[a];
-            p.x[d][a] = (*f.x_start[d])[a] + dt * (*f.dx[d])[a];
-        }
-    });
-    time_ += dt;
-    ++steps_;
-    move_to_time(scene_.walls, scene_.parts, time_);
+    TimeStep second{};
+    {
+        ScopedPhase timed(phase_times_, Phase::integration);
+        second = evaluation_time_step();
+        // Correct to t^n + dt/2 with those rates, then phi^(n+1) = 2 phi^(n+1/2) - phi^n,
+        // that is phi^n + dt * rate*.
+        parallel_over(p.size(), [&](std::size_t a) {
+            p.rho[a] = f.rho_start[a] + dt * f.drho[a];
+            for (int d = 0; d < D; ++d) {
+                p.v[d][a] = (*f.v_start[d])[a] + dt * (*f.dv[d])[a];
+                p.x[d][a] = (*f.x_start[d])[a] + dt * (*f.dx[d])[a];
+            }
+        });
+        time_ += dt;
+        ++steps_;
+        move_to_time(scene_.walls, scene_.parts, time_);
+    }
     if (settings_.density_filter_interval > 0 &&
         steps_ % static_cast<std::uint64_t>(settings_.density_filter_interval) == 0) {
         rebuild_neighbours_if_needed();
+        ScopedPhase timed(phase_times_, Phase::integration);
         std::visit([&](const auto& w) { shepard_density_filter(p, grid_, w, scratch_); }, kernel_);
     }
+    ScopedPhase timed(phase_times_, Phase::integration);
     update_pressure();
-
     const TimeStep next = smaller_time_step(first, second);
     dt_ = next.dt;
     limited_by_ = next.limited_by;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <variant>
 
+#include "core/phase_times.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "solver/flow_scene.hpp"
 #include "solver/fluid_fields.hpp"
@@ -42,6 +43,8 @@ public:
     std::uint64_t steps() const { return steps_; }
     TimeStepCriterion limited_by() const { return limited_by_; }
     std::uint64_t neighbour_rebuilds() const { return rebuilds_; }
+    // Wall time of the solver's phases so far.
+    const PhaseTimes& phase_times() const { return phase_times_; }
 
     const FlowScene<D>& scene() const { return scene_; }
     const Particles& fluid() const { return scene_.fluid; }
@@ -78,6 +81,7 @@ private:
     TimeStepCriterion limited_by_ = TimeStepCriterion::acoustic;
     std::uint64_t steps_ = 0;
     std::uint64_t rebuilds_ = 0;
+    PhaseTimes phase_times_;
 };
 
 extern template class FlowSolver<2>;

@@ -68,6 +68,19 @@ TEST(FlowRun, WritesSnapshotsMonitorsAndTheFibresShape) {
     EXPECT_NEAR(summary.indices.at("fibre_bending_ratio_mean"), 1.0, 1e-2);
     EXPECT_NEAR(summary.indices.at("fibre_end_to_end_ratio_mean"), 1.0, 1e-2);
 
+    // Every phase that ran was timed (link forces too: the fibre is in the fluid), and the
+    // summary's shares add up to 1.
+    for (const Phase phase : {Phase::neighbours, Phase::gradient_pass, Phase::force_pass,
+                              Phase::link_forces, Phase::integration, Phase::output}) {
+        EXPECT_GT(summary.phases.seconds(phase), 0.0) << to_string(phase);
+    }
+    const auto json = summary.to_json();
+    double shares = 0;
+    for (const auto& phase : json["phases"]) {
+        shares += phase["share"].get<double>();
+    }
+    EXPECT_NEAR(shares, 1.0, 1e-12);
+
     const std::string monitors = slurp(out / "monitors.csv");
     EXPECT_EQ(monitors.rfind("time_s,dt_s,step,kinetic_energy_J,max_speed_m_s,dt_limit,"
                              "fibre_bending_ratio_mean",
