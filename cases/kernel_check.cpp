@@ -19,6 +19,7 @@
 #include "neighbours/cell_grid.hpp"
 #include "sph/kernel_sum.hpp"
 #include "sph/kernels.hpp"
+#include "sph/pair_loop.hpp"
 
 namespace ecc {
 namespace {
@@ -73,40 +74,37 @@ Moments kernel_moments(const Particles& p, const CellGrid<D>& grid, const Kernel
     Moments m{std::vector<Real>(p.size()), std::vector<Real>(p.size()),
               std::vector<Real>(p.size())};
     const Real support2 = w.support_radius() * w.support_radius();
-    detail::for_each_cell(grid, [&](std::size_t cell) {
-        const IndexRange own = grid.particle_range(cell);
-        for (ParticleIndex a = own.begin; a != own.end; ++a) {
-            Real g[D] = {};
-            Real moment[D][D] = {};
-            int count = 0;
-            grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
-                for (ParticleIndex b = begin; b != end; ++b) {
-                    const Real r2 = detail::squared_distance<D>(p, a, b);
-                    if (b == a || r2 > support2) {
-                        continue;
-                    }
-                    ++count;
-                    const Real f = volume[b] * w.gradient_factor(std::sqrt(r2));
-                    for (int i = 0; i < D; ++i) {
-                        const Real grad_i = f * (p.x[i][a] - p.x[i][b]);
-                        g[i] += grad_i;
-                        for (int j = 0; j < D; ++j) {
-                            moment[j][i] += (p.x[j][b] - p.x[j][a]) * grad_i;
-                        }
-                    }
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+        Real g[D] = {};
+        Real moment[D][D] = {};
+        int count = 0;
+        grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
+            for (ParticleIndex b = begin; b != end; ++b) {
+                const Real r2 = detail::squared_distance<D>(p, a, b);
+                if (b == a || r2 > support2) {
+                    continue;
                 }
-            });
-            Real g2 = 0, error = 0;
-            for (int i = 0; i < D; ++i) {
-                g2 += g[i] * g[i];
-                for (int j = 0; j < D; ++j) {
-                    error = std::max(error, std::abs(moment[i][j] - (i == j ? 1 : 0)));
+                ++count;
+                const Real f = volume[b] * w.gradient_factor(std::sqrt(r2));
+                for (int i = 0; i < D; ++i) {
+                    const Real grad_i = f * (p.x[i][a] - p.x[i][b]);
+                    g[i] += grad_i;
+                    for (int j = 0; j < D; ++j) {
+                        moment[j][i] += (p.x[j][b] - p.x[j][a]) * grad_i;
+                    }
                 }
             }
-            m.gradient_sum[a] = std::sqrt(g2) * w.h();
-            m.moment_error[a] = error;
-            m.neighbours[a] = count;
+        });
+        Real g2 = 0, error = 0;
+        for (int i = 0; i < D; ++i) {
+            g2 += g[i] * g[i];
+            for (int j = 0; j < D; ++j) {
+                error = std::max(error, std::abs(moment[i][j] - (i == j ? 1 : 0)));
+            }
         }
+        m.gradient_sum[a] = std::sqrt(g2) * w.h();
+        m.moment_error[a] = error;
+        m.neighbours[a] = count;
     });
     return m;
 }

@@ -4,7 +4,7 @@
 // neighbours b (a included). It smooths the pressure noise of weakly compressible SPH.
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
-#include "solver/pair_loop.hpp"
+#include "sph/pair_loop.hpp"
 
 namespace ecc {
 

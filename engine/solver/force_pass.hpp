@@ -20,10 +20,10 @@
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
 #include "solver/fluid_fields.hpp"
-#include "solver/pair_loop.hpp"
 #include "solver/solver_settings.hpp"
 #include "sph/artificial_viscosity.hpp"
 #include "sph/equation_of_state.hpp"
+#include "sph/pair_loop.hpp"
 #include "sph/tensile_correction.hpp"
 
 namespace ecc {

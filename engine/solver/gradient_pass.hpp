@@ -17,8 +17,8 @@
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
 #include "solver/fluid_fields.hpp"
-#include "solver/pair_loop.hpp"
 #include "solver/solver_settings.hpp"
+#include "sph/pair_loop.hpp"
 #include "sph/rheology.hpp"
 
 namespace ecc {

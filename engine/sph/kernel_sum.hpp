@@ -10,28 +10,15 @@
 // order, i.e. by round-off.
 #include <span>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "core/real.hpp"
 #include "core/simd.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
+#include "sph/pair_loop.hpp"
 
 namespace ecc {
 
 namespace detail {
-
-// Runs body(cell) over all cells in parallel blocks of consecutive (Morton) cells.
-template <int D, class Body>
-void for_each_cell(const CellGrid<D>& grid, Body&& body) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, grid.cell_count(), 64),
-                      [&](const tbb::blocked_range<std::size_t>& cells) {
-                          for (std::size_t c = cells.begin(); c != cells.end(); ++c) {
-                              body(c);
-                          }
-                      });
-}
 
 template <int D>
 Real squared_distance(const Particles& p, ParticleIndex a, ParticleIndex b) {
@@ -48,52 +35,35 @@ Real squared_distance(const Particles& p, ParticleIndex a, ParticleIndex b) {
 template <int D, class Kernel>
 void kernel_sum_scalar(const Particles& p, const CellGrid<D>& grid, const Kernel& w,
                        std::span<const Real> volume, std::span<Real> sum) {
-    detail::for_each_cell(grid, [&](std::size_t cell) {
-        const IndexRange own = grid.particle_range(cell);
-        for (ParticleIndex a = own.begin; a != own.end; ++a) {
-            Real s = 0;
-            grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
-                for (ParticleIndex b = begin; b != end; ++b) {
-                    s += volume[b] * w.value(std::sqrt(detail::squared_distance<D>(p, a, b)));
-                }
-            });
-            sum[a] = s;
-        }
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+        Real s = 0;
+        grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
+            for (ParticleIndex b = begin; b != end; ++b) {
+                s += volume[b] * w.value(std::sqrt(detail::squared_distance<D>(p, a, b)));
+            }
+        });
+        sum[a] = s;
     });
 }
 
 template <int D, class Kernel>
 void kernel_sum_simd(const Particles& p, const CellGrid<D>& grid, const Kernel& w,
                      std::span<const Real> volume, std::span<Real> sum) {
-    using Batch = simd::RealBatch;
-    constexpr ParticleIndex lanes = simd::lanes;
-    detail::for_each_cell(grid, [&](std::size_t cell) {
-        const IndexRange own = grid.particle_range(cell);
-        for (ParticleIndex a = own.begin; a != own.end; ++a) {
-            Batch xa[D];
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+        pair_loop::Batch s_batch(Real(0));
+        Real s_scalar = 0;
+        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
+            using T = decltype(t);
+            T r2(0);
             for (int d = 0; d < D; ++d) {
-                xa[d] = Batch(p.x[d][a]);
+                const T dx = T(p.x[d][a]) - pair_loop::load<T>(p.x[d], b);
+                r2 = r2 + dx * dx;
             }
-            Batch s_batch(Real(0));
-            Real s_tail = 0;
-            grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
-                ParticleIndex b = begin;
-                for (; b + lanes <= end; b += lanes) {
-                    Batch r2(Real(0));
-                    for (int d = 0; d < D; ++d) {
-                        const Batch dx = xa[d] - Batch::load_unaligned(&p.x[d][b]);
-                        r2 = xsimd::fma(dx, dx, r2);
-                    }
-                    // W is exactly 0 beyond the support, so out-of-range lanes add nothing.
-                    s_batch = xsimd::fma(Batch::load_unaligned(&volume[b]),
-                                         w.value(xsimd::sqrt(r2)), s_batch);
-                }
-                for (; b != end; ++b) {
-                    s_tail += volume[b] * w.value(std::sqrt(detail::squared_distance<D>(p, a, b)));
-                }
-            });
-            sum[a] = xsimd::hadd(s_batch) + s_tail;
-        }
+            // W is exactly 0 beyond the support, so candidates outside it add nothing.
+            auto& s = pair_loop::sums_for<T>(s_batch, s_scalar);
+            s = s + pair_loop::load<T>(volume.data(), b) * w.value(xsimd::sqrt(r2));
+        });
+        sum[a] = pair_loop::total(s_batch) + s_scalar;
     });
 }
 

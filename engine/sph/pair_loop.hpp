@@ -22,12 +22,16 @@ using Batch = simd::RealBatch;
 
 // field[b] as a scalar, or field[b .. b + lanes) as a batch.
 template <class T>
-T load(const AlignedVector<Real>& field, ParticleIndex b) {
+T load(const Real* field, ParticleIndex b) {
     if constexpr (std::is_same_v<T, Real>) {
         return field[b];
     } else {
-        return T::load_unaligned(field.data() + b);
+        return T::load_unaligned(field + b);
     }
+}
+template <class T>
+T load(const AlignedVector<Real>& field, ParticleIndex b) {
+    return load<T>(field.data(), b);
 }
 
 // Sum of a scalar or of a batch's lanes.
