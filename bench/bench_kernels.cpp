@@ -44,7 +44,7 @@ struct Scene {
         for (std::size_t c = 0; c < grid.cell_count(); ++c) {
             std::size_t around = 0;
             grid.for_each_neighbour_range(
-                c, [&](ParticleIndex b, ParticleIndex e) { around += e - b; });
+                c, [&](ParticleIndex b, ParticleIndex e, const auto&) { around += e - b; });
             candidates += around * grid.particle_range(c).size();
         }
     }

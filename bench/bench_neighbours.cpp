@@ -112,7 +112,7 @@ void BM_CountPairs(benchmark::State& state) {
                 for (std::size_t cell = cells.begin(); cell != cells.end(); ++cell) {
                     const auto own = grid.particle_range(cell);
                     grid.for_each_neighbour_range(
-                        cell, [&](std::uint32_t begin, std::uint32_t end) {
+                        cell, [&](std::uint32_t begin, std::uint32_t end, const auto&) {
                             for (std::uint32_t a = own.begin; a != own.end; ++a) {
                                 std::int64_t inside = 0;
                                 for (std::uint32_t b = begin; b != end; ++b) {

@@ -42,7 +42,7 @@ std::size_t pairs_within_support(const FlowSolver<3>& solver) {
     for (std::size_t c = 0; c < grid.cell_count(); ++c) {
         const IndexRange own = grid.particle_range(c);
         for (ParticleIndex a = own.begin; a != own.end; ++a) {
-            grid.for_each_neighbour_range(c, [&](ParticleIndex b0, ParticleIndex e) {
+            grid.for_each_neighbour_range(c, [&](ParticleIndex b0, ParticleIndex e, const auto&) {
                 for (ParticleIndex b = b0; b != e; ++b) {
                     Real r2 = 0;
                     for (int d = 0; d < 3; ++d) {

@@ -78,23 +78,24 @@ Moments kernel_moments(const Particles& p, const CellGrid<D>& grid, const Kernel
         Real g[D] = {};
         Real moment[D][D] = {};
         int count = 0;
-        grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
-            for (ParticleIndex b = begin; b != end; ++b) {
-                const Real r2 = detail::squared_distance<D>(p, a, b);
-                if (b == a || r2 > support2) {
-                    continue;
-                }
-                ++count;
-                const Real f = volume[b] * w.gradient_factor(std::sqrt(r2));
-                for (int i = 0; i < D; ++i) {
-                    const Real grad_i = f * (p.x[i][a] - p.x[i][b]);
-                    g[i] += grad_i;
-                    for (int j = 0; j < D; ++j) {
-                        moment[j][i] += (p.x[j][b] - p.x[j][a]) * grad_i;
+        grid.for_each_neighbour_range(
+            cell, [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
+                for (ParticleIndex b = begin; b != end; ++b) {
+                    const Real r2 = detail::squared_distance<D>(p, a, b, shift);
+                    if (b == a || r2 > support2) {
+                        continue;
+                    }
+                    ++count;
+                    const Real f = volume[b] * w.gradient_factor(std::sqrt(r2));
+                    for (int i = 0; i < D; ++i) {
+                        const Real grad_i = f * (p.x[i][a] - (p.x[i][b] + shift[i]));
+                        g[i] += grad_i;
+                        for (int j = 0; j < D; ++j) {
+                            moment[j][i] += (p.x[j][b] + shift[j] - p.x[j][a]) * grad_i;
+                        }
                     }
                 }
-            }
-        });
+            });
         Real g2 = 0, error = 0;
         for (int i = 0; i < D; ++i) {
             g2 += g[i] * g[i];

@@ -58,9 +58,10 @@ std::size_t linear_of_coordinates(const std::array<CellIndex, Dim>& c,
 } // namespace
 
 template <int Dim>
-CellGrid<Dim>::CellGrid(const Point& lower, const Point& upper, Real support, Real skin)
-    : lower_(lower), support_(support), skin_(skin), edge_(support + skin),
-      inverse_edge_(1 / edge_) {
+CellGrid<Dim>::CellGrid(const Point& lower, const Point& upper, Real support, Real skin,
+                        const std::array<bool, Dim>& periodic)
+    : lower_(lower), periodic_(periodic), period_{}, support_(support), skin_(skin),
+      edge_(support + skin) {
     if (!(support > 0) || !(skin >= 0) || !std::isfinite(edge_)) {
         throw std::invalid_argument("CellGrid: support must be positive and skin non-negative");
     }
@@ -72,13 +73,29 @@ CellGrid<Dim>::CellGrid(const Point& lower, const Point& upper, Real support, Re
         if (!std::isfinite(lower[d]) || !std::isfinite(upper[d]) || !(extent >= 0)) {
             throw std::invalid_argument("CellGrid: the box must have upper >= lower, finite");
         }
-        const Real cells = std::max(Real{1}, std::ceil(extent * inverse_edge_));
+        Real cells = std::max(Real{1}, std::ceil(extent / edge_));
+        if (periodic_[d]) {
+            period_[d] = extent;
+            cells = std::floor(extent / edge_);
+            if (cells < 3) {
+                throw std::invalid_argument(
+                    "CellGrid: a periodic axis must be at least three cell edges (3 (2h + "
+                    "skin)) long");
+            }
+        }
         if (cells > max_axis_cells || cell_count_ * cells > max_cells) {
             throw std::invalid_argument("CellGrid: more than " + std::to_string(max_cells) +
                                         " cells; the support is too small for the box");
         }
         cells_per_axis_[d] = static_cast<CellIndex>(cells);
+        inverse_axis_edge_[d] = periodic_[d] ? cells / extent : 1 / edge_;
         cell_count_ *= cells_per_axis_[d];
+    }
+    for (std::size_t code = 0; code < shifts_.size(); ++code) {
+        std::size_t rest = code;
+        for (int d = 0; d < Dim; ++d, rest /= 3) {
+            shifts_[code][d] = (static_cast<Real>(rest % 3) - 1) * period_[d];
+        }
     }
     build_neighbour_runs(build_rank_table());
     cell_start_.assign(cell_count_ + 1, 0);
@@ -108,45 +125,65 @@ std::vector<CellIndex> CellGrid<Dim>::build_rank_table() {
     return linear_of_rank;
 }
 
-// For every cell, its 3^Dim neighbour cells (those inside the grid) as runs of
-// consecutive ranks; the grid is fixed, so this is done once and a query only looks the
-// runs' particle ranges up in cell_start_.
+// For every cell, its 3^Dim neighbour cells (those inside the grid, or across a periodic
+// axis with their shift) as runs of consecutive ranks with one shift; the grid is fixed,
+// so this is done once and a query only looks the runs' particle ranges up in cell_start_.
 template <int Dim>
 void CellGrid<Dim>::build_neighbour_runs(const std::vector<CellIndex>& linear_of_rank) {
     constexpr int max_neighbours = Dim == 2 ? 9 : 27;
+    struct Neighbour {
+        std::uint8_t shift;
+        CellIndex rank;
+        bool operator>(const Neighbour& o) const {
+            return shift != o.shift ? shift > o.shift : rank > o.rank;
+        }
+    };
     // Writes the runs of `rank` to out (if given) and returns how many there are.
     auto runs_of = [&](std::size_t rank, CellRun* out) {
         const auto centre = coordinates_of_linear<Dim>(linear_of_rank[rank], cells_per_axis_);
-        std::array<CellIndex, max_neighbours> ranks{};
+        std::array<Neighbour, max_neighbours> found{};
         int count = 0;
         for (int k = 0; k < max_neighbours; ++k) {
             std::array<CellIndex, Dim> c = centre;
             bool inside = true;
             int code = k;
-            for (int d = 0; d < Dim; ++d, code /= 3) {
-                const std::int64_t coordinate = std::int64_t{centre[d]} + code % 3 - 1;
-                inside = inside && coordinate >= 0 && coordinate < cells_per_axis_[d];
-                c[d] = static_cast<CellIndex>(coordinate);
-            }
-            if (inside) { // insertion into the sorted ranks (at most 27)
-                const CellIndex r = rank_of_linear_[linear_of_coordinates<Dim>(c, cells_per_axis_)];
-                int slot = count++;
-                for (; slot > 0 && ranks[slot - 1] > r; --slot) {
-                    ranks[slot] = ranks[slot - 1];
+            int shift = 0;
+            for (int d = 0, weight = 1; d < Dim; ++d, code /= 3, weight *= 3) {
+                std::int64_t coordinate = std::int64_t{centre[d]} + code % 3 - 1;
+                const std::int64_t n = cells_per_axis_[d];
+                int wrap = 0; // the neighbour's image lies one period below (-1) or above (+1)
+                if (periodic_[d] && coordinate < 0) {
+                    coordinate += n;
+                    wrap = -1;
+                } else if (periodic_[d] && coordinate >= n) {
+                    coordinate -= n;
+                    wrap = 1;
                 }
-                ranks[slot] = r;
+                inside = inside && coordinate >= 0 && coordinate < n;
+                c[d] = static_cast<CellIndex>(coordinate);
+                shift += (wrap + 1) * weight;
+            }
+            if (inside) { // insertion into the sorted (shift, rank) list (at most 27)
+                const Neighbour nb{static_cast<std::uint8_t>(shift),
+                                   rank_of_linear_[linear_of_coordinates<Dim>(c, cells_per_axis_)]};
+                int slot = count++;
+                for (; slot > 0 && found[slot - 1] > nb; --slot) {
+                    found[slot] = found[slot - 1];
+                }
+                found[slot] = nb;
             }
         }
         std::uint32_t runs = 0;
         for (int k = 0; k < count; ++k) {
-            if (k > 0 && ranks[k] == ranks[k - 1] + 1) {
+            if (k > 0 && found[k].shift == found[k - 1].shift &&
+                found[k].rank == found[k - 1].rank + 1) {
                 if (out) {
-                    out[runs - 1].end = ranks[k] + 1;
+                    out[runs - 1].end = found[k].rank + 1;
                 }
                 continue;
             }
             if (out) {
-                out[runs] = {ranks[k], ranks[k] + 1};
+                out[runs] = {found[k].rank, found[k].rank + 1, found[k].shift};
             }
             ++runs;
         }
@@ -175,8 +212,9 @@ void CellGrid<Dim>::build_neighbour_runs(const std::vector<CellIndex>& linear_of
 template <int Dim>
 CellIndex CellGrid<Dim>::axis_cell(int axis, Real coordinate) const {
     // min/max in this order also send NaN to cell 0.
-    const Real t = std::max(Real{0}, std::min((coordinate - lower_[axis]) * inverse_edge_,
-                                              Real(cells_per_axis_[axis] - 1)));
+    const Real t =
+        std::max(Real{0}, std::min((coordinate - lower_[axis]) * inverse_axis_edge_[axis],
+                                   Real(cells_per_axis_[axis] - 1)));
     return static_cast<CellIndex>(t);
 }
 
@@ -268,7 +306,7 @@ CellIndex CellGrid<Dim>::cell_of(ParticleIndex a) const {
 template <int Dim>
 NeighbourRanges<Dim> CellGrid<Dim>::neighbour_ranges(std::size_t cell) const {
     NeighbourRanges<Dim> ranges;
-    for_each_neighbour_range(cell, [&ranges](ParticleIndex begin, ParticleIndex end) {
+    for_each_neighbour_range(cell, [&ranges](ParticleIndex begin, ParticleIndex end, const Point&) {
         ranges.push_back({begin, end});
     });
     return ranges;

@@ -37,6 +37,15 @@
 // one step at the fastest flow and thousands under the explicit viscous limit or near
 // flow stop. Loops that reuse compact neighbour lists (which must be rebuilt with the
 // sort) shift the balance towards a thicker skin (~0.05 * support).
+//
+// Periodic axes. An axis may be periodic with period upper - lower (Poiseuille and Couette
+// channels): it gets floor(period / (support + skin)) cells (at least 3, so that no cell
+// is its own neighbour twice) of edge period / count, and the cells at its two ends are
+// neighbours. A neighbour range across the period comes with its shift s: the image of b
+// near a is x_b + s, so pair loops use r_ab = x_a - (x_b + s). Particles are expected in
+// [lower, upper) on that axis when the grid is built (the solver wraps them then); in
+// between they may drift out by less than skin / 2 and are clamped into the end cells,
+// which keeps every pair found with the right shift.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -67,12 +76,18 @@ public:
     using Point = std::array<Real, Dim>;
 
     // support = 2h. Throws std::invalid_argument for an empty or inverted box, a
-    // non-positive support, a negative skin or a grid too large to index.
-    CellGrid(const Point& lower, const Point& upper, Real support, Real skin);
+    // non-positive support, a negative skin, a grid too large to index, or a periodic axis
+    // shorter than three cell edges.
+    CellGrid(const Point& lower, const Point& upper, Real support, Real skin,
+             const std::array<bool, Dim>& periodic = {});
 
     Real support() const { return support_; }
     Real skin() const { return skin_; }
+    // The cell edge on the non-periodic axes (periodic axes: period / cells, at least this).
     Real cell_edge() const { return edge_; }
+    const std::array<bool, Dim>& periodic() const { return periodic_; }
+    // The period of a periodic axis (upper - lower); 0 on the other axes.
+    Real period(int axis) const { return periodic_[axis] ? period_[axis] : 0; }
     const std::array<CellIndex, Dim>& cells_per_axis() const { return cells_per_axis_; }
     std::size_t cell_count() const { return cell_count_; }
 
@@ -115,39 +130,47 @@ public:
     // The permutation of the last build: the particle now at index i was at order[i].
     std::span<const ParticleIndex> last_order() const { return order_; }
 
-    // Calls f(begin, end) for each maximal contiguous range of particles in the 3^Dim
-    // cells around `cell` (itself included), in increasing index order; the ranges are
-    // disjoint and non-empty. Every particle within the support of a particle of `cell`
-    // is in them, while needs_rebuild() is false.
+    // Calls f(begin, end, shift) for each maximal contiguous range of particles in the
+    // 3^Dim cells around `cell` (itself included) that share one periodic shift (a Point,
+    // zero without periodic axes), in increasing index order within each shift; the
+    // ranges are disjoint and non-empty. Every particle within the support of a particle
+    // of `cell` is in them, while needs_rebuild() is false.
     template <class F>
     void for_each_neighbour_range(std::size_t cell, F&& f) const {
         ParticleIndex begin = 0;
         ParticleIndex end = 0;
+        std::uint8_t shift = no_shift;
         for (std::size_t k = run_start_[cell]; k != run_start_[cell + 1]; ++k) {
             const ParticleIndex b = cell_start_[runs_[k].first];
             const ParticleIndex e = cell_start_[runs_[k].end];
-            if (b == end) {
+            if (b == end && runs_[k].shift == shift) {
                 end = e; // abuts the open range (an empty run leaves it as it is)
                 continue;
             }
             if (begin != end) {
-                f(begin, end);
+                f(begin, end, shifts_[shift]);
             }
             begin = b;
             end = e;
+            shift = runs_[k].shift;
         }
         if (begin != end) {
-            f(begin, end);
+            f(begin, end, shifts_[shift]);
         }
     }
+    // The ranges of for_each_neighbour_range, without their shifts.
     NeighbourRanges<Dim> neighbour_ranges(std::size_t cell) const;
 
 private:
-    // Cells first .. end - 1 (Morton ranks) are all neighbours of one cell.
+    // Cells first .. end - 1 (Morton ranks) are all neighbours of one cell, seen through
+    // the periodic shift shifts_[shift].
     struct CellRun {
         CellIndex first;
         CellIndex end;
+        std::uint8_t shift;
     };
+    // Shift codes: sum over axes of (s_d + 1) 3^d for s_d in {-1, 0, 1} periods.
+    static constexpr std::uint8_t no_shift = Dim == 2 ? 4 : 13;
     static constexpr std::size_t not_built = ~std::size_t{0};
 
     using Positions = std::array<const Real*, Dim>;
@@ -168,10 +191,13 @@ private:
     void build_neighbour_runs(const std::vector<CellIndex>& linear_of_rank);
 
     Point lower_;
+    std::array<bool, Dim> periodic_;
+    Point period_;
+    std::array<Point, Dim == 2 ? 9 : 27> shifts_{};
     Real support_;
     Real skin_;
     Real edge_;
-    Real inverse_edge_;
+    Point inverse_axis_edge_;
     std::array<CellIndex, Dim> cells_per_axis_;
     std::size_t cell_count_;
 

@@ -21,11 +21,11 @@ void shepard_density_filter(Particles& p, const CellGrid<D>& grid, const Kernel&
         }
         pair_loop::Batch mass_batch(Real(0)), volume_batch(Real(0));
         Real mass_scalar = 0, volume_scalar = 0;
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
+        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
             using T = decltype(t);
             T r2(0);
             for (int d = 0; d < D; ++d) {
-                const T r = T(xa[d]) - load<T>(p.x[d], b);
+                const T r = T(xa[d] - shift[d]) - load<T>(p.x[d], b);
                 r2 = r2 + r * r;
             }
             const T kernel = w.value(xsimd::sqrt(r2));

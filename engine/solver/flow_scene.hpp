@@ -22,6 +22,9 @@ struct FlowScene {
     // The domain: the cell grid covers it, and a particle leaving it stops the run.
     std::array<Real, D> lower{};
     std::array<Real, D> upper{};
+    // Axes along which the domain repeats with period upper - lower (channel flows); the
+    // boundary particles of a periodic scene must not repeat at both ends of the period.
+    std::array<bool, D> periodic{};
     Real fill_height = 0;             // H_ref: the fill's height above fill_bottom (c0, eps_z), m
     Real fill_bottom = 0;             // the vertical coordinate of the fill's bottom, m
     std::array<Real, D> body_force{}; // gravity, or a driving acceleration, m/s^2

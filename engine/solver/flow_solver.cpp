@@ -61,6 +61,30 @@ Real kernel_at(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& k,
     return std::visit([r](const auto& w) { return w.value(r); }, k);
 }
 
+// Moves positions on periodic axes into [lower, upper), and `companion` (the step's start
+// positions, or nothing) by the same whole periods, so that x - companion is unchanged.
+template <int D>
+void wrap_into_period(AlignedVector<Real> (&x)[3],
+                      const std::array<AlignedVector<Real>*, D>* companion,
+                      const std::array<Real, D>& lower, const std::array<Real, D>& upper,
+                      const std::array<bool, D>& periodic) {
+    for (int d = 0; d < D; ++d) {
+        if (!periodic[d]) {
+            continue;
+        }
+        const Real period = upper[d] - lower[d];
+        for (std::size_t a = 0; a < x[d].size(); ++a) {
+            const Real periods = std::floor((x[d][a] - lower[d]) / period);
+            if (periods != 0) {
+                x[d][a] -= periods * period;
+                if (companion) {
+                    (*(*companion)[d])[a] -= periods * period;
+                }
+            }
+        }
+    }
+}
+
 template <class F>
 void parallel_over(std::size_t n, F&& f) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
@@ -81,9 +105,9 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
       rheology_(make_rheology(settings.rheology, settings.material)),
       models_(make_models<D>(scene_, settings, kernel_at<D>(kernel_, settings.dx))),
       grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
-            settings.neighbour_skin * 2 * settings.h),
+            settings.neighbour_skin * 2 * settings.h, scene_.periodic),
       wall_grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
-                 settings.neighbour_skin * 2 * settings.h) {
+                 settings.neighbour_skin * 2 * settings.h, scene_.periodic) {
     // The passes for this run's kernel and correction, instantiated once.
     std::visit(
         [&](const auto& w) {
@@ -119,10 +143,17 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
     if (scene_.fibres) {
         link_time_step_ = fibre_link_time_step(scene_.fluid, *scene_.fibres);
     }
-    move_to_time(scene_.walls, scene_.parts, 0);
+    move_walls_to_time(0);
     update_pressure();
+    wrap_into_period<D>(scene_.fluid.x, nullptr, scene_.lower, scene_.upper, scene_.periodic);
     grid_.build(scene_.fluid);
     wall_grid_.build(scene_.walls);
+}
+
+template <int D>
+void FlowSolver<D>::move_walls_to_time(Real t) {
+    move_to_time(scene_.walls, scene_.parts, t);
+    wrap_into_period<D>(scene_.walls.x, nullptr, scene_.lower, scene_.upper, scene_.periodic);
 }
 
 template <int D>
@@ -135,6 +166,10 @@ template <int D>
 void FlowSolver<D>::rebuild_neighbours_if_needed() {
     ScopedPhase timed(phase_times_, Phase::neighbours);
     if (grid_.needs_rebuild(scene_.fluid)) {
+        // Periodic positions are wrapped only here, so that between builds every particle
+        // stays in (or next to) the cell it was sorted into.
+        wrap_into_period<D>(scene_.fluid.x, &fields_.x_start, scene_.lower, scene_.upper,
+                            scene_.periodic);
         grid_.build(scene_.fluid);
         ++rebuilds_;
     }
@@ -211,7 +246,7 @@ void FlowSolver<D>::step() {
             }
         });
         update_pressure();
-        move_to_time(scene_.walls, scene_.parts, time_ + half);
+        move_walls_to_time(time_ + half);
         return dt_;
     }();
 
@@ -231,7 +266,7 @@ void FlowSolver<D>::step() {
         });
         time_ += dt;
         ++steps_;
-        move_to_time(scene_.walls, scene_.parts, time_);
+        move_walls_to_time(time_);
     }
     if (settings_.density_filter_interval > 0 &&
         steps_ % static_cast<std::uint64_t>(settings_.density_filter_interval) == 0) {

@@ -61,6 +61,7 @@ public:
 private:
     using KernelVariant = std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>;
     void rebuild_neighbours_if_needed();
+    void move_walls_to_time(Real t);
     TimeStep evaluation_time_step() const;
     void update_pressure();
 

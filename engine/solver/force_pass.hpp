@@ -86,13 +86,13 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
 
         detail::ForceSums<D, Batch> batch_sums;
         detail::ForceSums<D, Real> scalar_sums;
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
+        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
             using T = decltype(t);
             auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
             std::array<T, D> r, dv;
             T r2(0), v_dot_r(0);
             for (int d = 0; d < D; ++d) {
-                r[d] = T(xa[d]) - load<T>(p.x[d], b);
+                r[d] = T(xa[d] - shift[d]) - load<T>(p.x[d], b);
                 dv[d] = load<T>(p.v[d], b) - T(va[d]);
                 r2 = r2 + r[d] * r[d];
                 v_dot_r = v_dot_r - dv[d] * r[d]; // v_ab . r_ab, v_ab = v_a - v_b
@@ -180,28 +180,31 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
 
         // Walls: the boundary particles of the same cells (same grid geometry).
         WallForceTarget<D> target;
-        target.position = xa;
         target.velocity = va;
         target.sound_speed = c_a;
         target.volume = p.mass[a] / rho_a;
         std::array<Batch, D> wall_batch;
         wall_batch.fill(Batch(Real(0)));
         std::array<Real, D> wall_scalar{};
-        wall_grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
-            ParticleIndex k = begin;
-            for (; k + simd::lanes <= end; k += simd::lanes) {
-                const auto push = m.wall.acceleration_batch(w, target, walls, k);
-                for (int d = 0; d < D; ++d) {
-                    wall_batch[d] = wall_batch[d] + push[d];
+        wall_grid.for_each_neighbour_range(
+            cell, [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
+                for (int d = 0; d < D; ++d) { // a as seen from the range's image of the walls
+                    target.position[d] = xa[d] - shift[d];
                 }
-            }
-            for (; k != end; ++k) {
-                const auto push = m.wall.acceleration(w, target, walls, k);
-                for (int d = 0; d < D; ++d) {
-                    wall_scalar[d] += push[d];
+                ParticleIndex k = begin;
+                for (; k + simd::lanes <= end; k += simd::lanes) {
+                    const auto push = m.wall.acceleration_batch(w, target, walls, k);
+                    for (int d = 0; d < D; ++d) {
+                        wall_batch[d] = wall_batch[d] + push[d];
+                    }
                 }
-            }
-        });
+                for (; k != end; ++k) {
+                    const auto push = m.wall.acceleration(w, target, walls, k);
+                    for (int d = 0; d < D; ++d) {
+                        wall_scalar[d] += push[d];
+                    }
+                }
+            });
 
         for (int d = 0; d < D; ++d) {
             (*f.dv[d])[a] =

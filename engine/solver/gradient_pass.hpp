@@ -82,13 +82,13 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid, con
         }
         detail::GradientSums<D, pair_loop::Batch> batch_sums;
         detail::GradientSums<D, Real> scalar_sums;
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
+        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
             using T = decltype(t);
             auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
             std::array<T, D> r;
             T r2(0);
             for (int d = 0; d < D; ++d) {
-                r[d] = T(xa[d]) - load<T>(p.x[d], b);
+                r[d] = T(xa[d] - shift[d]) - load<T>(p.x[d], b);
                 r2 = r2 + r[d] * r[d];
             }
             const T distance = xsimd::sqrt(r2);

@@ -31,7 +31,8 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
     typename CellGrid<D>::Point position;
     for (int d = 0; d < D; ++d) {
         position[d] = p.x[d][a];
-        if (position[d] < lower[d] || position[d] > upper[d]) {
+        // A periodic axis has no outside: the solver wraps positions into the period.
+        if (!wall_grid.periodic()[d] && (position[d] < lower[d] || position[d] > upper[d])) {
             return Problem::outside_domain;
         }
     }
@@ -41,24 +42,25 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
     // The nearest acting boundary particle within the support decides the side.
     Real nearest = wall_grid.support() * wall_grid.support();
     Real psi_of_nearest = 1;
-    wall_grid.for_each_neighbour_range(wall_grid.cell_containing(position),
-                                       [&](ParticleIndex begin, ParticleIndex end) {
-                                           for (ParticleIndex k = begin; k != end; ++k) {
-                                               if (walls.acting[k] == 0) {
-                                                   continue;
-                                               }
-                                               Real r2 = 0, psi = 0;
-                                               for (int d = 0; d < D; ++d) {
-                                                   const Real r = position[d] - walls.x[d][k];
-                                                   r2 += r * r;
-                                                   psi += r * walls.normal[d][k];
-                                               }
-                                               if (r2 < nearest) {
-                                                   nearest = r2;
-                                                   psi_of_nearest = psi;
-                                               }
-                                           }
-                                       });
+    wall_grid.for_each_neighbour_range(
+        wall_grid.cell_containing(position),
+        [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
+            for (ParticleIndex k = begin; k != end; ++k) {
+                if (walls.acting[k] == 0) {
+                    continue;
+                }
+                Real r2 = 0, psi = 0;
+                for (int d = 0; d < D; ++d) {
+                    const Real r = position[d] - (walls.x[d][k] + shift[d]);
+                    r2 += r * r;
+                    psi += r * walls.normal[d][k];
+                }
+                if (r2 < nearest) {
+                    nearest = r2;
+                    psi_of_nearest = psi;
+                }
+            }
+        });
     return psi_of_nearest < 0 ? Problem::crossed_wall : Problem::none;
 }
 

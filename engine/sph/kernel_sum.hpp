@@ -8,6 +8,7 @@
 // kernel_sum_simd (xsimd batches of neighbours over each contiguous neighbour range,
 // scalar remainder). Both visit the same candidates; they differ only in summation
 // order, i.e. by round-off.
+#include <array>
 #include <span>
 
 #include "core/real.hpp"
@@ -21,10 +22,11 @@ namespace ecc {
 namespace detail {
 
 template <int D>
-Real squared_distance(const Particles& p, ParticleIndex a, ParticleIndex b) {
+Real squared_distance(const Particles& p, ParticleIndex a, ParticleIndex b,
+                      const std::array<Real, D>& shift) {
     Real r2 = 0;
     for (int d = 0; d < D; ++d) {
-        const Real dx = p.x[d][a] - p.x[d][b];
+        const Real dx = p.x[d][a] - (p.x[d][b] + shift[d]);
         r2 += dx * dx;
     }
     return r2;
@@ -37,9 +39,10 @@ void kernel_sum_scalar(const Particles& p, const CellGrid<D>& grid, const Kernel
                        std::span<const Real> volume, std::span<Real> sum) {
     pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
         Real s = 0;
-        grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
+        grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end,
+                                                const std::array<Real, D>& shift) {
             for (ParticleIndex b = begin; b != end; ++b) {
-                s += volume[b] * w.value(std::sqrt(detail::squared_distance<D>(p, a, b)));
+                s += volume[b] * w.value(std::sqrt(detail::squared_distance<D>(p, a, b, shift)));
             }
         });
         sum[a] = s;
@@ -52,11 +55,11 @@ void kernel_sum_simd(const Particles& p, const CellGrid<D>& grid, const Kernel& 
     pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
         pair_loop::Batch s_batch(Real(0));
         Real s_scalar = 0;
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b) {
+        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
             using T = decltype(t);
             T r2(0);
             for (int d = 0; d < D; ++d) {
-                const T dx = T(p.x[d][a]) - pair_loop::load<T>(p.x[d], b);
+                const T dx = T(p.x[d][a] - shift[d]) - pair_loop::load<T>(p.x[d], b);
                 r2 = r2 + dx * dx;
             }
             // W is exactly 0 beyond the support, so candidates outside it add nothing.

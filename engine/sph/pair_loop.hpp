@@ -6,6 +6,7 @@
 //
 // Candidates beyond the support need no mask: the kernel and its gradient factor are
 // exactly 0 there, and every pair term is a product with one of them.
+#include <array>
 #include <type_traits>
 
 #include <tbb/blocked_range.h>
@@ -66,20 +67,22 @@ auto& sums_for(BatchSums& batch, ScalarSums& scalar) {
     }
 }
 
-// Runs body(T{}, b) for every candidate b of the 3^D cells around `cell`: T = Batch for
-// full batches of consecutive candidates, T = Real for the rest.
+// Runs body(T{}, b, shift) for every candidate b of the 3^D cells around `cell`: T = Batch
+// for full batches of consecutive candidates, T = Real for the rest. shift is the periodic
+// shift of b's range (CellGrid): the pair's separation is r_ab = x_a - (x_b + shift).
 template <int D, class Body>
 void for_each_candidate(const CellGrid<D>& grid, std::size_t cell, Body&& body) {
     constexpr ParticleIndex lanes = simd::lanes;
-    grid.for_each_neighbour_range(cell, [&](ParticleIndex begin, ParticleIndex end) {
-        ParticleIndex b = begin;
-        for (; b + lanes <= end; b += lanes) {
-            body(Batch{}, b);
-        }
-        for (; b != end; ++b) {
-            body(Real{}, b);
-        }
-    });
+    grid.for_each_neighbour_range(
+        cell, [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
+            ParticleIndex b = begin;
+            for (; b + lanes <= end; b += lanes) {
+                body(Batch{}, b, shift);
+            }
+            for (; b != end; ++b) {
+                body(Real{}, b, shift);
+            }
+        });
 }
 
 // Runs per_particle(a, cell) for every particle, in parallel blocks of cells.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -77,7 +78,7 @@ std::vector<IdPair> grid_pairs(const CellGrid<Dim>& grid, Particles& particles) 
     for (std::size_t c = 0; c < grid.cell_count(); ++c) {
         const auto ranges = grid.neighbour_ranges(c);
         std::size_t k = 0;
-        grid.for_each_neighbour_range(c, [&](ParticleIndex begin, ParticleIndex end) {
+        grid.for_each_neighbour_range(c, [&](ParticleIndex begin, ParticleIndex end, const auto&) {
             EXPECT_LT(begin, end);
             EXPECT_LE(end, particles.size());
             if (k > 0) {
@@ -341,6 +342,88 @@ TEST(CellGrid, RejectsBadArguments) {
     Particles particles3(3);
     G grid({0, 0}, {1, 1}, 0.1, 0);
     EXPECT_THROW(grid.build(particles3), std::invalid_argument);
+}
+
+} // namespace
+
+namespace {
+
+// Periodic axes: every pair within the support of the minimum image is found exactly once,
+// through the range whose shift makes x_b + shift that image.
+template <int Dim>
+void expect_periodic_pairs(const std::array<bool, Dim>& periodic) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<Real> coordinate(0, 1);
+    std::vector<Point<Dim>> positions(600);
+    for (auto& p : positions) {
+        for (auto& c : p) {
+            c = coordinate(random);
+        }
+    }
+    Particles particles = make_particles<Dim>(positions);
+    Point<Dim> lower{}, upper;
+    upper.fill(1);
+    const Real support = 0.2; // 4 cells per axis of edge 0.25 (periodic) or 0.21
+    CellGrid<Dim> grid(lower, upper, support, 0.01, periodic);
+    grid.build(particles);
+
+    auto image_distance_squared = [&](std::size_t a, std::size_t b) {
+        Real s = 0;
+        for (int d = 0; d < Dim; ++d) {
+            Real dx = particles.x[d][a] - particles.x[d][b];
+            if (periodic[d]) {
+                dx -= std::round(dx); // period 1
+            }
+            s += dx * dx;
+        }
+        return s;
+    };
+    std::vector<IdPair> expected;
+    for (std::size_t a = 0; a < particles.size(); ++a) {
+        for (std::size_t b = 0; b < particles.size(); ++b) {
+            if (a != b && image_distance_squared(a, b) <= support * support) {
+                expected.emplace_back(id_of(particles, a), id_of(particles, b));
+            }
+        }
+    }
+    std::sort(expected.begin(), expected.end());
+
+    std::vector<IdPair> found;
+    for (std::size_t c = 0; c < grid.cell_count(); ++c) {
+        const auto own = grid.particle_range(c);
+        grid.for_each_neighbour_range(
+            c, [&](ParticleIndex begin, ParticleIndex end, const Point<Dim>& shift) {
+                for (ParticleIndex a = own.begin; a != own.end; ++a) {
+                    for (ParticleIndex b = begin; b != end; ++b) {
+                        Real s = 0;
+                        for (int d = 0; d < Dim; ++d) {
+                            const Real dx = particles.x[d][a] - (particles.x[d][b] + shift[d]);
+                            s += dx * dx;
+                        }
+                        if (a != b && s <= support * support) {
+                            found.emplace_back(id_of(particles, a), id_of(particles, b));
+                        }
+                    }
+                }
+            });
+    }
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, expected);
+}
+
+TEST(CellGridPeriodic, FindsEveryMinimumImagePairOnceIn2D) {
+    expect_periodic_pairs<2>({true, false});
+    expect_periodic_pairs<2>({true, true});
+}
+
+TEST(CellGridPeriodic, FindsEveryMinimumImagePairOnceIn3D) {
+    expect_periodic_pairs<3>({true, false, false});
+    expect_periodic_pairs<3>({true, true, true});
+}
+
+TEST(CellGridPeriodic, RefusesAPeriodShorterThanThreeCells) {
+    EXPECT_THROW(CellGrid<2>({0, 0}, {0.5, 1}, 0.2, 0.01, {true, false}), std::invalid_argument);
+    EXPECT_NO_THROW(CellGrid<2>({0, 0}, {0.5, 1}, 0.2, 0.01, {false, true}));
 }
 
 } // namespace

@@ -51,8 +51,8 @@ void check_kernel_sum(int n) {
         Real brute = 0;
         for (std::size_t b = 0; b < p.size(); ++b) {
             brute += volume[b] *
-                     w.value(std::sqrt(detail::squared_distance<D>(p, static_cast<ParticleIndex>(a),
-                                                                   static_cast<ParticleIndex>(b))));
+                     w.value(std::sqrt(detail::squared_distance<D>(
+                         p, static_cast<ParticleIndex>(a), static_cast<ParticleIndex>(b), {})));
         }
         // ~100 positive terms of order 1/100: summation-order round-off is ~1e-15.
         ASSERT_NEAR(scalar[a], brute, 1e-12) << "particle " << a;
