@@ -19,7 +19,7 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .real("output_interval", d.output_interval, "s", "simulated time between snapshots", 1e-6,
               1e4)
         .choice("kernel", d.kernel, {"cubic_spline", "wendland_c2"}, "smoothing kernel")
-        .choice("kernel_correction", "shepard", {"shepard", "gradient", "none"},
+        .choice("kernel_correction", d.kernel_correction, {"shepard", "gradient", "none"},
                 "kernel correction (model.md section 3)")
         .real("coef_c", d.coef_c, "", "speed of sound coefficient: c0 = coef_c sqrt(g H_ref)", 1.0,
               100.0)
@@ -46,7 +46,7 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .real("hb_index", 1.0, "", "Herschel-Bulkley flow index n", 0.05, 3.0)
         .real("wall_viscosity", d.wall_viscosity, "", "wall friction coefficient nu_w", 0.0, 100.0)
         .real("wall_velocity_gain", 20.0, "", "K of the wall force's eps_u", 0.0, 1000.0)
-        .choice("depth_ramp", "sphysics", {"sphysics", "uniform"}, "wall force depth factor eps_z");
+        .choice("depth_ramp", d.depth_ramp, {"sphysics", "uniform"}, "wall force depth factor eps_z");
 }
 
 namespace {

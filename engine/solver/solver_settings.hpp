@@ -28,6 +28,8 @@ struct SolverDefaults {
     Real coef_c = 10;
     Real artificial_viscosity = 0.5;
     Real wall_viscosity = 0.2;
+    std::string depth_ramp = "sphysics";
+    std::string kernel_correction = "shepard";
 };
 
 SolverDefaults default_solver_settings(int dimension);

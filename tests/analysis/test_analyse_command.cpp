@@ -3,16 +3,14 @@
 // refused with exit 2 and one line naming the option or path, and the PNG plots.
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include "analysis/sections.hpp"
+#include "engine_run_support.hpp"
 #include "io/io_test_support.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/plots.hpp"
@@ -25,22 +23,8 @@ constexpr double mm = 1e-3;
 constexpr double deg = std::numbers::pi / 180.0;
 constexpr const char* box_arg = "--box=0:0.02,0:0.01,0:0.01";
 
-struct Command {
-    int exit_status = -1;
-    std::string out;
-    std::string err;
-};
-
-// Runs ecc_engine with the arguments (already shell-quoted where needed).
-Command run_engine(const test::TempDir& scratch, const std::string& arguments) {
-    const std::filesystem::path out = scratch / "stdout.txt";
-    const std::filesystem::path err = scratch / "stderr.txt";
-    const std::string command =
-        fmt::format("'{}' {} >'{}' 2>'{}'", ECC_ENGINE_EXE, arguments, out.string(), err.string());
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_text(out),
-            test::read_text(err)};
-}
+using test::Command;
+using test::run_engine;
 
 struct Fibre {
     double x0, z0, length, alpha; // start, length and angle to x in the x-z plane
