@@ -1,21 +1,81 @@
 #!/usr/bin/env bash
-# Runs the benchmark programs of a Release build and keeps their Google Benchmark JSON
-# under perf/bench/, one file per program per commit: <program>-<commit>.json.
-#   scripts/run-benchmarks.sh [program ...]     (default: every bench_* program)
+# Keeps the performance records of a Release build under perf/ (layout: perf/README.md),
+# one file per benchmark per commit, each naming the commit, its date, the machine (CPU
+# model, cores, SIMD level) and the compiler:
+#   perf/bench/<program>-<commit>.json             Google Benchmark JSON of a bench_* program
+#   perf/runs/<case>-<commit>.json                 the summary of a fixed short run (phases)
+#   perf/instructions/instructions-<commit>.json   the count of the regression check
+# Wall-clock figures are records only; the check that fails is the instruction count
+# (ctest label `perf`). Then `scripts/perf-dashboard.py` draws perf/dashboard/index.html.
+#   scripts/run-benchmarks.sh [NAME ...]    NAME: a bench_* program, `runs` or `instructions`
+#                                           (default: every bench_* program, runs, instructions)
+#   BUILD_DIR=build/other scripts/run-benchmarks.sh     (default build/release)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=build/release
-commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
-[[ -n $(git status --porcelain --untracked-files=no 2>/dev/null) ]] && commit="${commit}-dirty"
-mkdir -p perf/bench
-programs=("$@")
-if ((${#programs[@]} == 0)); then
-    for p in "$build"/bench/bench_*; do programs+=("$(basename "$p")"); done
+build=${BUILD_DIR:-build/release}
+context=$(python3 scripts/perf_context.py --build "$build")
+field() { # field KEY [KEY...]: one value of the context
+    python3 -c 'import functools, json, sys
+print(functools.reduce(lambda d, k: d[k], sys.argv[2:], json.loads(sys.argv[1])) or "")' \
+        "$context" "$@"
+}
+commit=$(field commit)
+
+names=("$@")
+if ((${#names[@]} == 0)); then
+    for p in "$build"/bench/bench_*; do names+=("$(basename "$p")"); done
+    names+=(runs instructions)
 fi
-for name in "${programs[@]}"; do
-    out="perf/bench/${name}-${commit}.json"
-    echo "benchmark: $name -> $out" >&2
-    "$build/bench/$name" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-        --benchmark_out="$out" --benchmark_out_format=json \
-        --benchmark_context=commit="$commit" --benchmark_context=compiler="$(c++ --version | head -1)"
+
+# The fixed short runs: hydrostatic-2d serial (against SPHYSICS's 5e5 particle-steps/s),
+# dambreak-3d at full resolution on two threads (the phase breakdown of the anchor case).
+run_cases=(
+    "hydrostatic-2d --set t_end=0.2 --set output_interval=0.2 --threads 1"
+    "dambreak-3d --set t_end=0.005 --set output_interval=0.005 --threads 2"
+)
+
+record_run() {
+    local args=$1 case=${1%% *} out
+    out=$(mktemp -d)
+    echo "run: ecc_engine --case $args -> perf/runs/${case}-${commit}.json" >&2
+    # shellcheck disable=SC2086 # the arguments are words
+    "$build/ecc_engine" --case $args --out "$out/run" >&2
+    python3 - "$context" "ecc_engine --case $args" "$out/run/summary.json" \
+        "perf/runs/${case}-${commit}.json" <<'EOF'
+import json, os, sys
+context, command, summary, target = sys.argv[1:]
+record = {"context": json.loads(context), "command": command,
+          "summary": json.load(open(summary))}
+open(target + ".partial", "w").write(json.dumps(record, indent=2) + "\n")
+os.replace(target + ".partial", target)
+EOF
+    rm -rf "$out"
+}
+
+mkdir -p perf/bench perf/runs perf/instructions
+for name in "${names[@]}"; do
+    case $name in
+    runs)
+        for args in "${run_cases[@]}"; do record_run "$args"; done
+        ;;
+    instructions)
+        cmake --build "$build" --target instructions_per_step >&2
+        python3 tests/perf/check_instructions.py --program "$build/tests/perf/instructions_per_step" \
+            --baseline perf/baseline/instructions.json --build "$build" --record perf/instructions ||
+            echo "instructions: above the baseline (recorded all the same)" >&2
+        ;;
+    *)
+        out="perf/bench/${name}-${commit}.json"
+        echo "benchmark: $name -> $out" >&2
+        "$build/bench/$name" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+            --benchmark_out="$out.partial" --benchmark_out_format=json \
+            --benchmark_context=commit="$commit" \
+            --benchmark_context=commit_date="$(field commit_date)" \
+            --benchmark_context=cpu_model="$(field machine cpu_model)" \
+            --benchmark_context=cores="$(field machine cores)" \
+            --benchmark_context=simd="$(field machine simd)" \
+            --benchmark_context=compiler="$(field compiler)"
+        mv "$out.partial" "$out" # a reader never sees half a record
+        ;;
+    esac
 done

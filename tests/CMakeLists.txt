@@ -34,3 +34,5 @@ foreach(area IN LISTS _areas)
         ecc_test_folder(${area})
     endif()
 endforeach()
+# Script-based performance checks (the instruction count, the dashboard in a browser).
+add_subdirectory(perf)
