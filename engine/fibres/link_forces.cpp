@@ -8,12 +8,16 @@ namespace ecc {
 
 template <int D>
 void add_link_accelerations(const Particles& p, Real axial_stiffness,
-                            std::array<AlignedVector<Real>*, D> dv) {
+                            std::array<AlignedVector<Real>*, D> dv,
+                            const std::array<Real, D>& periods) {
     for (const FibreLink& link : p.links.all()) {
         std::array<Real, D> r;
         Real r2 = 0;
         for (int d = 0; d < D; ++d) {
             r[d] = p.x[d][link.j] - p.x[d][link.i];
+            if (periods[d] > 0) {
+                r[d] -= periods[d] * std::round(r[d] / periods[d]);
+            }
             r2 += r[d] * r[d];
         }
         const Real length = std::sqrt(r2);
@@ -33,10 +37,10 @@ void add_link_accelerations(const Particles& p, Real axial_stiffness,
     }
 }
 
-template void add_link_accelerations<2>(const Particles&, Real,
-                                        std::array<AlignedVector<Real>*, 2>);
-template void add_link_accelerations<3>(const Particles&, Real,
-                                        std::array<AlignedVector<Real>*, 3>);
+template void add_link_accelerations<2>(const Particles&, Real, std::array<AlignedVector<Real>*, 2>,
+                                        const std::array<Real, 2>&);
+template void add_link_accelerations<3>(const Particles&, Real, std::array<AlignedVector<Real>*, 3>,
+                                        const std::array<Real, 3>&);
 
 std::optional<FibreLinkTimeStep> fibre_link_time_step(const Particles& p,
                                                       const FibreParameters& parameters) {

@@ -24,10 +24,13 @@ inline Real link_tension(Real length, Real rest_length, Real axial_stiffness) {
 // Adds T_ab / m_a to dv[a] and -T_ab / m_b to dv[b] for every link (a, b) of p.links
 // [m/s^2]. One serial pass in link order: each particle's sum is formed in the same order
 // whatever the thread count and whatever reordering the particles had (Particles::reorder
-// keeps the link order), so the result is bit for bit reproducible.
+// keeps the link order), so the result is bit for bit reproducible. On an axis with a
+// period (periods[d] > 0) a link spans the nearest image (a fibre across a periodic
+// boundary).
 template <int D>
 void add_link_accelerations(const Particles& p, Real axial_stiffness,
-                            std::array<AlignedVector<Real>*, D> dv);
+                            std::array<AlignedVector<Real>*, D> dv,
+                            const std::array<Real, D>& periods = {});
 
 // The fibre-link limit C sqrt(m r0_f / EA) for the particles' links: m the smallest mass
 // of a linked particle, r0_f the smallest rest length, EA and C from the parameters.

@@ -88,6 +88,7 @@ public:
     const std::array<bool, Dim>& periodic() const { return periodic_; }
     // The period of a periodic axis (upper - lower); 0 on the other axes.
     Real period(int axis) const { return periodic_[axis] ? period_[axis] : 0; }
+    const Point& periods() const { return period_; } // period(d) for every axis
     const std::array<CellIndex, Dim>& cells_per_axis() const { return cells_per_axis_; }
     std::size_t cell_count() const { return cell_count_; }
 
@@ -129,6 +130,8 @@ public:
     CellIndex cell_of(ParticleIndex a) const;
     // The permutation of the last build: the particle now at index i was at order[i].
     std::span<const ParticleIndex> last_order() const { return order_; }
+    // The positions of the last build along one axis (what needs_rebuild() measures from).
+    std::span<const Real> build_positions(int axis) const { return build_position_[axis]; }
 
     // Calls f(begin, end, shift) for each maximal contiguous range of particles in the
     // 3^Dim cells around `cell` (itself included) that share one periodic shift (a Point,

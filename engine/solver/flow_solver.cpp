@@ -185,7 +185,8 @@ void FlowSolver<D>::evaluate() {
     passes_();
     if (scene_.fibres && !scene_.fluid.links.empty()) {
         ScopedPhase timed(phase_times_, Phase::link_forces);
-        add_link_accelerations<D>(scene_.fluid, scene_.fibres->axial_stiffness(), fields_.dv);
+        add_link_accelerations<D>(scene_.fluid, scene_.fibres->axial_stiffness(), fields_.dv,
+                                  grid_.periods());
     }
 }
 
