@@ -13,5 +13,5 @@ target_compile_definitions(ecc
 target_link_libraries(ecc
     PUBLIC Eigen3::Eigen xsimd TBB::tbb fmt::fmt spdlog::spdlog tomlplusplus::tomlplusplus
            nlohmann_json::nlohmann_json
-           CLI11::CLI11
+           CLI11::CLI11 ZLIB::ZLIB
     PRIVATE ecc_options)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
     g++ cmake ninja-build python3 python3-matplotlib
     libeigen3-dev libxsimd-dev libtbb-dev
-    libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev
+    libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev zlib1g-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     valgrind chromium
 )

@@ -154,14 +154,19 @@ int run_analyse_command(const AnalyseCommandOptions& opts) {
     inputs.source = {{"run_dir", opts.run_dir.string()},
                      {"snapshot", snapshot.lexically_relative(opts.run_dir).generic_string()},
                      {"initial_fibre_length_m", opts.fibre_length}};
-    const analysis::SpecimenSections result =
-        analysis::analyse_sections(fibres, inputs.box, inputs.options);
-
-    const std::filesystem::path out =
-        opts.out_dir.empty() ? opts.run_dir / "analysis" : opts.out_dir;
-    analysis::write_sections_report(out, result, inputs);
-    draw_plots("plot_sections.py", out);
+    analyse_and_report_sections(fibres, inputs,
+                                opts.out_dir.empty() ? opts.run_dir / "analysis" : opts.out_dir);
     return 0;
+}
+
+analysis::SpecimenSections analyse_and_report_sections(std::span<const analysis::FibreChain> fibres,
+                                                       const analysis::SectionsReportInputs& inputs,
+                                                       const std::filesystem::path& out_dir) {
+    analysis::SpecimenSections result =
+        analysis::analyse_sections(fibres, inputs.box, inputs.options);
+    analysis::write_sections_report(out_dir, result, inputs);
+    draw_plots("plot_sections.py", out_dir);
+    return result;
 }
 
 } // namespace ecc

@@ -11,7 +11,7 @@ CaseRegistry& CaseRegistry::instance() {
 }
 
 void CaseRegistry::add(CaseDefinition definition) {
-    if (find(definition.name) != nullptr || find_planned(definition.name) != nullptr) {
+    if (find(definition.name) != nullptr) {
         throw std::logic_error("case registered twice: " + definition.name);
     }
     cases_.push_back(std::move(definition));
@@ -19,23 +19,10 @@ void CaseRegistry::add(CaseDefinition definition) {
               [](const CaseDefinition& a, const CaseDefinition& b) { return a.name < b.name; });
 }
 
-void CaseRegistry::add_planned(PlannedCase planned) {
-    if (find(planned.name) != nullptr || find_planned(planned.name) != nullptr) {
-        throw std::logic_error("case registered twice: " + planned.name);
-    }
-    planned_.push_back(std::move(planned));
-}
-
 const CaseDefinition* CaseRegistry::find(std::string_view name) const {
     auto it = std::find_if(cases_.begin(), cases_.end(),
                            [name](const CaseDefinition& c) { return c.name == name; });
     return it == cases_.end() ? nullptr : &*it;
-}
-
-const PlannedCase* CaseRegistry::find_planned(std::string_view name) const {
-    auto it = std::find_if(planned_.begin(), planned_.end(),
-                           [name](const PlannedCase& c) { return c.name == name; });
-    return it == planned_.end() ? nullptr : &*it;
 }
 
 } // namespace ecc

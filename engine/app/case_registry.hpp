@@ -21,6 +21,8 @@ struct RunContext {
     std::filesystem::path out_dir;
     int threads;
     RunSummary& summary;
+    bool restart = false;           // continue from out_dir's checkpoint (--restart)
+    double earlier_wall_time_s = 0; // a restart: the run's wall time before it
 };
 
 struct CaseDefinition {
@@ -30,27 +32,17 @@ struct CaseDefinition {
     std::function<void(RunContext&)> run;
 };
 
-struct PlannedCase {
-    std::string name;
-    std::string description;
-    std::string waits_for; // what it needs before it can be built
-};
-
 class CaseRegistry {
 public:
     static CaseRegistry& instance();
 
     void add(CaseDefinition definition);
-    void add_planned(PlannedCase planned);
 
     const CaseDefinition* find(std::string_view name) const;
-    const PlannedCase* find_planned(std::string_view name) const;
     const std::vector<CaseDefinition>& cases() const { return cases_; }
-    const std::vector<PlannedCase>& planned() const { return planned_; }
 
 private:
     std::vector<CaseDefinition> cases_;
-    std::vector<PlannedCase> planned_;
 };
 
 // A static object of this type registers a case when the program starts:

@@ -23,12 +23,6 @@ void list_cases() {
     for (const auto& c : registry.cases()) {
         fmt::print("  {:<24} {}\n", c.name, c.description);
     }
-    if (!registry.planned().empty()) {
-        fmt::print("\nSpecified, not yet built:\n");
-        for (const auto& c : registry.planned()) {
-            fmt::print("  {:<24} {} (waits for: {})\n", c.name, c.description, c.waits_for);
-        }
-    }
 }
 
 void report_error(std::string_view message) {
@@ -60,7 +54,7 @@ int run_command_line(int argc, char** argv) {
     RunRequest request;
     request.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool list = false;
-    std::string config_file, out_dir;
+    std::string config_file, out_dir, restart_dir;
     std::int64_t seed = 0;
 
     app.add_option("--case", request.case_name, "Built-in case to run (see --list-cases)");
@@ -78,6 +72,9 @@ int run_command_line(int argc, char** argv) {
     app.add_flag("--list-cases", list, "List the built-in cases and exit");
     app.add_flag("--print-config", request.print_config_only,
                  "Print the case's resolved configuration as TOML and exit");
+    app.add_option("--restart", restart_dir,
+                   "Continue the run in RUN_DIR from its checkpoint.bin (with its config.toml)")
+        ->excludes("--case", "--config", "--set", "--seed", "--out", "--print-config");
 
     BridgingCommandOptions bridging;
     std::string angles = "0:90", bridging_out;
@@ -163,7 +160,10 @@ int run_command_line(int argc, char** argv) {
     if (seed_option->count() > 0) {
         request.seed = seed;
     }
-    if (request.case_name.empty() && !request.config_file) {
+    if (!restart_dir.empty()) {
+        request.restart_dir = restart_dir;
+    }
+    if (request.case_name.empty() && !request.config_file && !request.restart_dir) {
         report_error("--case NAME or --config FILE is required (ecc_engine --list-cases)");
         return exit_bad_input;
     }

@@ -8,9 +8,11 @@
 #include <tbb/global_control.h>
 
 #include "app/case_registry.hpp"
+#include "app/interruption.hpp"
 #include "config/config.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_summary.hpp"
 
 namespace ecc {
@@ -19,10 +21,6 @@ namespace {
 
 const CaseDefinition& find_case(const std::string& name) {
     const auto& registry = CaseRegistry::instance();
-    if (const PlannedCase* planned = registry.find_planned(name)) {
-        throw InputError(fmt::format("--case {}: not yet built ({}; waits for: {})", name,
-                                     planned->description, planned->waits_for));
-    }
     const CaseDefinition* definition = registry.find(name);
     if (definition == nullptr) {
         throw InputError(
@@ -71,6 +69,22 @@ void remove_partial_output(const std::filesystem::path& dir, bool created_here) 
     }
 }
 
+// --restart RUN_DIR: the run's own config.toml, into the run's directory.
+RunRequest restart_request(const RunRequest& request) {
+    const std::filesystem::path& dir = *request.restart_dir;
+    RunRequest continued = request;
+    continued.config_file = dir / "config.toml";
+    continued.out_dir = dir;
+    for (const auto& file : {*continued.config_file, dir / checkpoint_file_name}) {
+        if (!std::filesystem::is_regular_file(file)) {
+            throw InputError(fmt::format("--restart {}: no {} there (not a run directory, or a "
+                                         "run that never wrote a checkpoint)",
+                                         dir.string(), file.filename().string()));
+        }
+    }
+    return continued;
+}
+
 } // namespace
 
 std::filesystem::path default_run_directory(const std::string& case_name) {
@@ -87,7 +101,9 @@ std::filesystem::path default_run_directory(const std::string& case_name) {
     return dir;
 }
 
-int run_case(const RunRequest& request) {
+int run_case(const RunRequest& original) {
+    const bool restart = original.restart_dir.has_value();
+    const RunRequest request = restart ? restart_request(original) : original;
     const std::string name = resolve_case_name(request);
     const CaseDefinition& definition = find_case(name);
     const Config config = resolve_config(request, name, definition);
@@ -99,7 +115,9 @@ int run_case(const RunRequest& request) {
     const std::filesystem::path out = request.out_dir.value_or(default_run_directory(name));
     const bool created_here = !std::filesystem::exists(out);
     create_output_directory(out);
-    write_file_atomically(out / "config.toml", config.to_toml());
+    if (!restart) { // a restart continues with the config.toml it read
+        write_file_atomically(out / "config.toml", config.to_toml());
+    }
 
     tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
                                 static_cast<std::size_t>(request.threads));
@@ -107,16 +125,22 @@ int run_case(const RunRequest& request) {
     summary.case_name = name;
     summary.threads = request.threads;
     RunContext context{config, out, request.threads, summary};
+    context.restart = restart;
+    clear_interruption();
+    const InterruptionHandlers interruption_handlers;
 
     spdlog::info("case {}: running into {}", name, out.string());
     const auto start = std::chrono::steady_clock::now();
     try {
         definition.run(context);
     } catch (const InputError&) {
-        remove_partial_output(out, created_here);
+        if (!restart) { // a refused restart leaves the run directory as it was
+            remove_partial_output(out, created_here);
+        }
         throw;
     }
     summary.wall_time_s =
+        context.earlier_wall_time_s +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double sph_particles =
         static_cast<double>(summary.particles.mortar + summary.particles.fibre);
@@ -127,6 +151,9 @@ int run_case(const RunRequest& request) {
     summary.write(out / "summary.json");
     spdlog::info("case {}: {} in {:.3f} s; summary {}", name, summary.status, summary.wall_time_s,
                  (out / "summary.json").string());
+    if (summary.status == "interrupted") {
+        return exit_interrupted;
+    }
     return summary.status == "ok" ? 0 : exit_unstable;
 }
 

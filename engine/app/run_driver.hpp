@@ -17,6 +17,9 @@ struct RunRequest {
     std::optional<std::filesystem::path> out_dir;
     int threads = 1;
     bool print_config_only = false; // --print-config: show, do not run
+    // --restart RUN_DIR: continue the run in RUN_DIR from its checkpoint.bin, with its
+    // config.toml (the case and every other input come from there).
+    std::optional<std::filesystem::path> restart_dir;
 };
 
 // Returns the process exit status. Throws InputError / OutputError for the caller to

@@ -205,12 +205,14 @@ public:
     }
 
     // The wall acceleration of a from k (repulsion + friction, times k's acting flag).
-    // For a batch, lane l is the contribution of boundary particle first + l.
+    // For a batch, lane l is the contribution of boundary particle first + l. With
+    // nu_w = 0 (also when the implicit viscous step takes the friction) the friction's
+    // kernel evaluation is skipped.
     template <class T, class Kernel>
     std::array<T, D> acceleration(const Kernel& kernel, const WallForceTarget<D>& a,
                                   const WallPoint<D, T>& k) const {
         const T push = k.acting * repulsion(a, k);
-        const T drag = k.acting * friction(kernel, a, k);
+        const T drag = parameters_.wall_viscosity != 0 ? k.acting * friction(kernel, a, k) : T(0);
         std::array<T, D> result;
         for (int d = 0; d < D; ++d) {
             result[d] = push * k.normal[d] + drag * (T(a.velocity[d]) - k.velocity[d]);

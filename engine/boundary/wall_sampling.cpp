@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -151,6 +152,72 @@ std::vector<BoundarySample> sample_vertical_cylinder(const Vec3& base_centre, Re
                                                      Real height, Real spacing,
                                                      SurfaceFacing facing) {
     return sample_cone_frustum(base_centre, radius, radius, height, spacing, facing);
+}
+
+std::vector<BoundarySample> sample_planar_polygon(const std::vector<Vec3>& vertices, Real spacing,
+                                                  const Vec3& toward_fluid) {
+    if (vertices.size() < 3) {
+        throw std::invalid_argument("sample_planar_polygon: needs at least three vertices");
+    }
+    const Vec3& origin = vertices[0];
+    Vec3 area{}; // twice the vector area (a sum of fan triangles): the plane's normal
+    for (std::size_t i = 1; i + 1 < vertices.size(); ++i) {
+        area = area + cross(vertices[i] - origin, vertices[i + 1] - origin);
+    }
+    const Vec3 plane_normal = unit(area);
+    const Vec3 t1 = unit(vertices[1] - origin);
+    const Vec3 t2 = cross(plane_normal, t1);
+    const Real scale = norm(vertices[1] - origin);
+    std::vector<std::array<Real, 2>> outline; // (s, u) along (t1, t2)
+    for (const Vec3& v : vertices) {
+        if (std::abs(dot(v - origin, plane_normal)) > 1e-9 * scale) {
+            throw std::invalid_argument("sample_planar_polygon: the vertices are not coplanar");
+        }
+        outline.push_back({dot(v - origin, t1), dot(v - origin, t2)});
+    }
+    const auto [u_low, u_high] = std::minmax_element(
+        outline.begin(), outline.end(), [](const auto& a, const auto& b) { return a[1] < b[1]; });
+    const Real u_min = (*u_low)[1], u_max = (*u_high)[1];
+    const int rows = sample_intervals(u_max - u_min, spacing);
+    const Real row_step = (u_max - u_min) / rows;
+    const Vec3 normal = orient_toward(plane_normal, toward_fluid);
+
+    std::vector<BoundarySample> samples;
+    for (int j = 0; j <= rows; ++j) {
+        const Real u = j == rows ? u_max : u_min + j * row_step;
+        Real s_min = std::numeric_limits<Real>::infinity(), s_max = -s_min;
+        for (std::size_t i = 0; i < outline.size(); ++i) {
+            const auto& a = outline[i];
+            const auto& b = outline[(i + 1) % outline.size()];
+            const Real tolerance = 1e-12 * scale;
+            if (u < std::min(a[1], b[1]) - tolerance || u > std::max(a[1], b[1]) + tolerance) {
+                continue;
+            }
+            if (std::abs(b[1] - a[1]) <= tolerance) { // an edge along this row
+                s_min = std::min({s_min, a[0], b[0]});
+                s_max = std::max({s_max, a[0], b[0]});
+                continue;
+            }
+            const Real f = std::clamp((u - a[1]) / (b[1] - a[1]), Real{0}, Real{1});
+            const Real s = a[0] + f * (b[0] - a[0]);
+            s_min = std::min(s_min, s);
+            s_max = std::max(s_max, s);
+        }
+        const Real chord = s_max - s_min;
+        const int n = chord > 1e-12 * scale ? sample_intervals(chord, spacing) : 0;
+        const Real step = n > 0 ? chord / n : spacing;
+        for (int i = 0; i <= n; ++i) {
+            BoundarySample b;
+            const Real s = n > 0 ? s_min + chord * i / n : s_min;
+            b.position = origin + s * t1 + u * t2;
+            b.normal = normal;
+            b.tangent1 = t1;
+            b.tangent2 = t2;
+            b.spacing = {step, step, row_step, row_step};
+            samples.push_back(b);
+        }
+    }
+    return samples;
 }
 
 std::vector<BoundarySample> sample_open_box_2d(const Vec3& lower, const Vec3& upper, Real spacing) {

@@ -63,6 +63,18 @@ std::vector<BoundarySample> sample_vertical_cylinder(const Vec3& base_centre, Re
                                                      Real height, Real spacing,
                                                      SurfaceFacing facing);
 
+// 3D planar polygon (the V-funnel's front and back faces: its tapering trapezoid and the
+// outlet section below it in one piece), vertices in order around it. Sampled in rows:
+// t1 = the direction of the first edge (vertices[1] - vertices[0]), t2 the in-plane unit
+// vector perpendicular to it on the polygon's side; the polygon's extent along t2 gets
+// n = sample_intervals(extent) row spacings and n + 1 rows, both extreme rows included; each
+// row is the polygon's chord at its height, sampled as a segment (both ends on the outline,
+// at its own exact spacing, which is that row's t1 spacing). Every row must meet the polygon
+// in one interval (true for convex polygons and for the funnel's face); vertices must be
+// coplanar (std::invalid_argument otherwise, or for fewer than three).
+std::vector<BoundarySample> sample_planar_polygon(const std::vector<Vec3>& vertices, Real spacing,
+                                                  const Vec3& toward_fluid);
+
 // Open box, normals inward: 2D floor z = lower[1] on [lower[0], upper[0]] plus the two
 // walls x = lower[0], x = upper[0] up to upper[1]; 3D floor z = lower[2] plus the four walls
 // up to upper[2]. Floor first, then the walls.

@@ -145,6 +145,23 @@ std::optional<Value> value_from_text(const ParameterSpec& spec, std::string_view
     return std::nullopt;
 }
 
+// A key or name from the input as it can appear in a one-line message: control characters
+// (a quoted TOML key may hold a line break) escaped.
+std::string printable(std::string_view text) {
+    std::string out;
+    for (const char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n') {
+            out += "\\n";
+        } else if (u < 0x20 || u == 0x7f) {
+            out += fmt::format("\\x{:02x}", u);
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 toml::table parse_toml(const std::filesystem::path& file) {
     try {
         return toml::parse_file(file.string());
@@ -154,8 +171,8 @@ toml::table parse_toml(const std::filesystem::path& file) {
             throw InputError(
                 fmt::format("{}: cannot read config file: {}", file.string(), e.description()));
         }
-        throw InputError(
-            fmt::format("{}:{}: malformed TOML: {}", file.string(), line, e.description()));
+        throw InputError(fmt::format("{}:{}: malformed TOML: {}", file.string(), line,
+                                     printable(e.description())));
     }
 }
 
@@ -194,7 +211,7 @@ Config::Config(std::string case_name, ParameterSchema schema)
 
 void Config::set(const ParameterSpec& spec, Value v, const std::string& where) {
     if (auto problem = check_value(spec, v); !problem.empty()) {
-        throw InputError(fmt::format("{}: {}", where, problem));
+        throw InputError(fmt::format("{}: {}", where, printable(problem)));
     }
     values_[spec.key] = std::move(v);
 }
@@ -223,7 +240,7 @@ void Config::apply_file(const std::filesystem::path& file) {
                 if (name->get() != case_name_) {
                     throw InputError(fmt::format("{}: key 'case': the file is for case '{}', "
                                                  "not '{}'",
-                                                 where(node), name->get(), case_name_));
+                                                 where(node), printable(name->get()), case_name_));
                 }
                 continue;
             }
@@ -234,7 +251,7 @@ void Config::apply_file(const std::filesystem::path& file) {
                     continue;
                 }
                 throw InputError(fmt::format("{}: unknown key '{}' for case '{}'", where(node),
-                                             path, case_name_));
+                                             printable(path), case_name_));
             }
             auto v = value_from_node(*spec, node);
             if (!v) {
@@ -257,7 +274,8 @@ void Config::apply_assignment(std::string_view assignment) {
     const std::string_view text = assignment.substr(eq + 1);
     const ParameterSpec* spec = schema_.find(key);
     if (spec == nullptr) {
-        throw InputError(fmt::format("{}: unknown key '{}' for case '{}'", where, key, case_name_));
+        throw InputError(
+            fmt::format("{}: unknown key '{}' for case '{}'", where, printable(key), case_name_));
     }
     auto v = value_from_text(*spec, text);
     if (!v) {

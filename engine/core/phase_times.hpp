@@ -1,19 +1,28 @@
 #pragma once
-// Wall time per phase of a run (neighbour search, the two passes, link forces,
-// integration, output), accumulated by RAII scopes. A scope costs two steady_clock reads
-// (tens of nanoseconds), negligible beside any phase it times.
+// Wall time per phase of a run (neighbour search, the two passes, link forces, the
+// implicit viscous solve, integration, output), accumulated by RAII scopes. A scope costs two
+// steady_clock reads (tens of nanoseconds), negligible beside any phase it times.
 #include <array>
 #include <chrono>
 #include <string_view>
 
 namespace ecc {
 
-enum class Phase { neighbours, gradient_pass, force_pass, link_forces, integration, output };
-inline constexpr std::size_t phase_count = 6;
+enum class Phase {
+    neighbours,
+    gradient_pass,
+    force_pass,
+    link_forces,
+    viscous_solve,
+    integration,
+    output
+};
+inline constexpr std::size_t phase_count = 7;
 
 constexpr std::string_view to_string(Phase p) {
     constexpr std::array<std::string_view, phase_count> names = {
-        "neighbour_search", "gradient_pass", "force_pass", "link_forces", "integration", "output"};
+        "neighbour_search", "gradient_pass", "force_pass", "link_forces",
+        "viscous_solve",    "integration",   "output"};
     return names[static_cast<std::size_t>(p)];
 }
 

@@ -25,6 +25,8 @@ public:
 
     const std::vector<std::string>& columns() const { return columns_; }
     std::size_t rows() const { return values_.size() / columns_.size(); }
+    // Every value, row after row.
+    std::span<const double> values() const { return values_; }
 
     std::string to_string() const;
     // Atomic; throws OutputError naming the path.

@@ -13,15 +13,17 @@ public:
     void add(double time_s, const std::filesystem::path& file);
     std::size_t size() const { return entries_.size(); }
 
+    struct Entry {
+        double time_s;
+        std::string file;
+    };
+    const std::vector<Entry>& entries() const { return entries_; }
+
     std::string to_string() const;
     // Atomic; throws OutputError naming the path.
     void write(const std::filesystem::path& path) const;
 
 private:
-    struct Entry {
-        double time_s;
-        std::string file;
-    };
     std::vector<Entry> entries_;
 };
 

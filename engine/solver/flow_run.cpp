@@ -6,12 +6,15 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "app/interruption.hpp"
 #include "fibres/fibre_statistics.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/csv_table.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/pvd_index.hpp"
 #include "io/run_summary.hpp"
+#include "solver/run_checkpoint.hpp"
 
 namespace ecc {
 
@@ -81,19 +84,22 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
         const auto fibre_columns = fibre_monitor_columns();
         columns.insert(columns.end(), fibre_columns.begin(), fibre_columns.end());
     }
+    const bool implicit = settings.implicit_viscosity;
+    if (implicit) { // CG iterations per step since the last row, the last step's residual
+        columns.insert(columns.end(), {"cg_iterations", "cg_relative_residual"});
+    }
     columns.insert(columns.end(), measurements.columns.begin(), measurements.columns.end());
     CsvTable monitors(columns);
-
-    PhaseTimes output_times;
+    RunProgress progress;
     auto snapshot = [&](const std::string& prefix) {
-        ScopedPhase timed(output_times, Phase::output);
+        ScopedPhase timed(progress.output_times, Phase::output);
         const std::string name = fmt::format("{}step_{:06d}.vtu", prefix, solver.steps());
         write_flow_snapshot(snapshots / name, solver);
         index.add(solver.time(), std::filesystem::path("snapshots") / name);
         index.write(context.out_dir / "snapshots.pvd");
     };
     auto record = [&] {
-        ScopedPhase timed(output_times, Phase::output);
+        ScopedPhase timed(progress.output_times, Phase::output);
         const auto [energy, speed] = kinetic_energy_and_max_speed<D>(solver.fluid());
         std::vector<double> row = {
             solver.time(), solver.dt(), static_cast<double>(solver.steps()),
@@ -101,6 +107,17 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
         if (with_fibres) {
             const auto shape = fibre_monitor_values(fibre_shape_report(solver.fluid()).statistics);
             row.insert(row.end(), shape.begin(), shape.end());
+        }
+        if (implicit) {
+            const ViscousSolveStatistics& solves = solver.viscous_solve_statistics();
+            const std::uint64_t steps = solver.steps() - progress.steps_at_last_row;
+            row.push_back(steps == 0 ? 0.0
+                                     : static_cast<double>(solves.iterations -
+                                                           progress.solves_at_last_row.iterations) /
+                                           static_cast<double>(steps));
+            row.push_back(solves.step_relative_residual);
+            progress.solves_at_last_row = solves;
+            progress.steps_at_last_row = solver.steps();
         }
         if (measurements.sample) {
             const auto extra = measurements.sample(solver);
@@ -112,13 +129,27 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
 
     const auto start = std::chrono::steady_clock::now();
     auto last_progress = start;
-    snapshot("");
-    record();
-    Real next_output = settings.output_interval;
-    bool output_is_current = true;
+    auto last_checkpoint = start;
+    const double checkpoint_interval_s = 60 * context.config.real("checkpoint_interval_min");
+    auto checkpoint = [&] {
+        ScopedPhase timed(progress.output_times, Phase::output);
+        const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+        write_run_checkpoint<D>(context, solver, progress, index, monitors, measurements,
+                                context.earlier_wall_time_s + wall.count());
+    };
+    if (context.restart) {
+        read_run_checkpoint<D>(context, solver, progress, index, monitors, measurements);
+        spdlog::info("restarted from {} at step {}, t = {:.6g} s",
+                     (context.out_dir / checkpoint_file_name).string(), solver.steps(),
+                     solver.time());
+    } else {
+        snapshot("");
+        record();
+        progress.next_output = settings.output_interval;
+    }
     while (solver.time() < settings.t_end * (1 - 1e-12)) {
         solver.step();
-        output_is_current = false;
+        progress.output_is_current = false;
         if (const auto problem = solver.check_stability()) {
             spdlog::error("step {}, t = {:.6g} s: {}: {}", solver.steps(), solver.time(),
                           problem->reason, problem->detail);
@@ -129,13 +160,17 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
         if (measurements.after_step) {
             measurements.after_step(solver);
         }
-        if (solver.time() >= next_output * (1 - 1e-12)) {
+        if (solver.time() >= progress.next_output * (1 - 1e-12)) {
             snapshot("");
             record();
-            output_is_current = true;
-            while (next_output <= solver.time() * (1 + 1e-12)) {
-                next_output += settings.output_interval;
+            progress.output_is_current = true;
+            while (progress.next_output <= solver.time() * (1 + 1e-12)) {
+                progress.next_output += settings.output_interval;
             }
+        }
+        if (measurements.stop_when && measurements.stop_when(solver)) {
+            spdlog::info("t = {:.4g} s: the flow has stopped; the run ends", solver.time());
+            break;
         }
         const auto now = std::chrono::steady_clock::now();
         if (now - last_progress > std::chrono::seconds(5)) {
@@ -147,13 +182,31 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
                          to_string(solver.limited_by()),
                          rate > 0 ? (settings.t_end - solver.time()) / rate : 0.0);
         }
+        if (interruption_requested()) {
+            spdlog::warn("step {}, t = {:.6g} s: interrupted; writing a checkpoint and a snapshot",
+                         solver.steps(), solver.time());
+            summary.status = "interrupted";
+            break;
+        }
+        if (checkpoint_interval_s > 0 &&
+            std::chrono::duration<double>(now - last_checkpoint).count() >= checkpoint_interval_s) {
+            last_checkpoint = now;
+            checkpoint();
+        }
     }
-    if (!output_is_current && summary.status == "ok") {
-        snapshot("");
-        record();
+    if (summary.status == "interrupted") {
+        checkpoint(); // first: the restart continues the uninterrupted run's index and rows
+        snapshot("interrupted_");
+    } else if (summary.status == "ok") {
+        if (!progress.output_is_current) {
+            snapshot("");
+            record();
+            progress.output_is_current = true;
+        }
+        checkpoint();
     }
     summary.phases = solver.phase_times();
-    summary.phases.add(Phase::output, output_times.seconds(Phase::output));
+    summary.phases.add(Phase::output, progress.output_times.seconds(Phase::output));
     for (std::size_t k = 0; k < phase_count; ++k) {
         const auto phase = static_cast<Phase>(k);
         spdlog::info("phase {:<16} {:10.3f} s  {:5.1f} %", to_string(phase),
@@ -163,6 +216,16 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
     summary.steps = solver.steps();
     summary.simulated_time_s = solver.time();
     summary.indices["neighbour_rebuilds"] = static_cast<double>(solver.neighbour_rebuilds());
+    if (implicit) {
+        const ViscousSolveStatistics& solves = solver.viscous_solve_statistics();
+        summary.indices["cg_iterations_mean"] =
+            solver.steps() == 0
+                ? 0.0
+                : static_cast<double>(solves.iterations) / static_cast<double>(solver.steps());
+        summary.indices["cg_iterations_max"] = solves.max_iterations;
+        summary.indices["cg_relative_residual_max"] = solves.max_relative_residual;
+        summary.indices["cg_failures"] = static_cast<double>(solves.failures);
+    }
     if (with_fibres) { // each fibre's shape at the end, and the means
         const FibreShapeReport report = fibre_shape_report(solver.fluid());
         fibre_shape_table(report).write(context.out_dir / "fibres.csv");

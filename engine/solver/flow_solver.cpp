@@ -1,7 +1,10 @@
 #include "solver/flow_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -33,9 +36,8 @@ std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>> make_kernel(const Solver
 }
 
 template <int D>
-ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, Real w_at_dx) {
-    const auto eos = TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, s.gravity,
-                                                           scene.fill_height);
+WallForceParameters wall_parameters(const FlowScene<D>& scene, const SolverSettings& s,
+                                    const TaitEquationOfState& eos) {
     WallForceParameters wall;
     wall.smoothing_length = s.h;
     wall.particle_spacing = s.dx;
@@ -47,6 +49,17 @@ ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, R
     wall.depth.datum = scene.fill_bottom;
     wall.depth.fill_height = scene.fill_height;
     wall.depth.gravity = s.gravity;
+    return wall;
+}
+
+template <int D>
+ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, Real w_at_dx) {
+    const auto eos = TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, s.gravity,
+                                                           scene.fill_height);
+    WallForceParameters wall = wall_parameters(scene, s, eos);
+    if (s.implicit_viscosity) { // the implicit step takes the friction (viscous_system.hpp)
+        wall.wall_viscosity = 0;
+    }
     return ForceModels<D>{eos,
                           MonaghanArtificialViscosity(s.h, s.artificial_viscosity),
                           TensileCorrection(w_at_dx),
@@ -104,16 +117,17 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
       kernel_(make_kernel<D>(settings)),
       rheology_(make_rheology(settings.rheology, settings.material)),
       models_(make_models<D>(scene_, settings, kernel_at<D>(kernel_, settings.dx))),
+      wall_friction_(wall_parameters(scene_, settings, models_.eos)),
       grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
             settings.neighbour_skin * 2 * settings.h, scene_.periodic),
       wall_grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
                  settings.neighbour_skin * 2 * settings.h, scene_.periodic) {
-    // The passes for this run's kernel and correction, instantiated once.
+    // The passes for this run's kernel, correction and viscous term, instantiated once.
     std::visit(
         [&](const auto& w) {
-            auto bind = [&]<KernelCorrection C>() {
+            using Kernel = std::decay_t<decltype(w)>;
+            auto bind = [&]<KernelCorrection C, ViscousTerm V>() {
                 passes_ = [this, w] {
-                    using Kernel = std::decay_t<decltype(w)>;
                     {
                         ScopedPhase timed(phase_times_, Phase::gradient_pass);
                         std::visit(
@@ -123,21 +137,34 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                             rheology_);
                     }
                     ScopedPhase timed(phase_times_, Phase::force_pass);
-                    force_pass<D, Kernel, C>(scene_.fluid, fields_, grid_, scene_.walls, wall_grid_,
-                                             w, models_, pair_rate_);
+                    force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, scene_.walls,
+                                                wall_grid_, w, models_, pair_rate_);
                 };
+            };
+            auto bind_viscous = [&]<KernelCorrection C>() {
+                if (settings_.implicit_viscosity) {
+                    bind.template operator()<C, ViscousTerm::implicit>();
+                } else if (settings_.viscous_form == ViscousForm::pair) {
+                    bind.template operator()<C, ViscousTerm::pair>();
+                } else {
+                    bind.template operator()<C, ViscousTerm::stress_divergence>();
+                }
             };
             switch (settings_.correction) {
             case KernelCorrection::shepard:
-                bind.template operator()<KernelCorrection::shepard>();
+                bind_viscous.template operator()<KernelCorrection::shepard>();
                 break;
             case KernelCorrection::gradient:
-                bind.template operator()<KernelCorrection::gradient>();
+                bind_viscous.template operator()<KernelCorrection::gradient>();
                 break;
             case KernelCorrection::none:
-                bind.template operator()<KernelCorrection::none>();
+                bind_viscous.template operator()<KernelCorrection::none>();
                 break;
             }
+            assemble_viscous_ = [this, w](Real interval) {
+                viscous_system_.assemble(scene_.fluid, fields_.mu_eff, grid_, scene_.walls,
+                                         wall_grid_, w, wall_friction_, interval);
+            };
         },
         kernel_);
     if (scene_.fibres) {
@@ -216,57 +243,153 @@ TimeStep FlowSolver<D>::evaluation_time_step() const {
     TimeStepParameters parameters{settings_.h, settings_.dx, settings_.material.density};
     parameters.cfl = settings_.cfl;
     parameters.viscous_coefficient = settings_.viscous_dt_coefficient;
+    parameters.viscous_limit = !settings_.implicit_viscosity;
     parameters.fibre_link = link_time_step_;
     return compute_time_step(parameters, maxima);
 }
 
 template <int D>
+void FlowSolver<D>::solve_viscous_step(Real interval, const char* stage) {
+    ScopedPhase timed(phase_times_, Phase::viscous_solve);
+    assemble_viscous_(interval);
+    Particles& p = scene_.fluid;
+    const FluidFields<D>& f = fields_;
+    std::array<const Real*, D> rhs;
+    std::array<Real*, D> solution;
+    for (int d = 0; d < D; ++d) {
+        viscous_rhs_[d].resize(p.size());
+        rhs[d] = viscous_rhs_[d].data();
+        solution[d] = p.v[d].data();
+    }
+    parallel_over(p.size(), [&](std::size_t a) {
+        for (int d = 0; d < D; ++d) {
+            viscous_rhs_[d][a] = p.mass[a] * ((*f.v_start[d])[a] + interval * (*f.dv[d])[a]) +
+                                 viscous_system_.wall_rhs(d)[a];
+        }
+    });
+    const ConjugateGradientResult result = conjugate_gradient_.solve(
+        viscous_system_, rhs, solution, settings_.cg_tolerance, settings_.cg_max_iterations);
+    ViscousSolveStatistics& s = viscous_stats_;
+    ++s.solves;
+    s.iterations += static_cast<std::uint64_t>(result.iterations);
+    s.max_iterations = std::max(s.max_iterations, result.iterations);
+    s.max_relative_residual = std::max(s.max_relative_residual, result.relative_residual);
+    s.step_iterations += result.iterations;
+    s.step_relative_residual = std::max(s.step_relative_residual, result.relative_residual);
+    if (!result.converged) {
+        ++s.failures;
+        spdlog::warn("step {}, t = {:.6g} s: the implicit viscous solve ({}) did not converge in "
+                     "{} iterations: relative residual {:.3g} (tolerance {:.3g}); failure {} of "
+                     "cg_max_failures = {}",
+                     steps_ + 1, time_, stage, result.iterations, result.relative_residual,
+                     settings_.cg_tolerance, s.failures, settings_.cg_max_failures);
+    }
+}
+
+// The predictor-corrector of model.md section 6. With the explicit viscous term all rates
+// S are evaluated from the state, as that section writes it. With the implicit one (the
+// pair form and the wall friction, viscous_system.hpp; the other rates S_e explicit, the
+// operator L built at the state of the evaluation just done, mu_eff frozen from its
+// pass 1 and the wall velocities at that time):
+//
+//   predict:  v*      = v^n + dt/2 ( S_e^n + L^n v* )          (backward Euler over dt/2)
+//             rho*, r* as section 6, from the rates at t^n
+//   correct:  v^(n+1) = v^n + dt ( S_e* + L* v^(n+1) )         (backward Euler over dt)
+//             rho^(n+1), r^(n+1) = phi^n + dt rate* as section 6
+//
+// The explicit rates keep the midpoint form phi^(n+1) = 2 phi^(n+1/2) - phi^n =
+// phi^n + dt rate* (second order). The viscous term is backward Euler over the whole step
+// at the half step's operator: section 6's literal form, v^(n+1/2) by backward Euler over
+// dt/2 and v^(n+1) = 2 v^(n+1/2) - v^n, is the trapezoidal rule for it, which is A- but
+// not L-stable: stiff modes (mu_0 in a plug, the wall friction at nu_w dt / h^2 >> 1)
+// would flip sign every step instead of decaying. The price is first order in the
+// viscous term, O(nu k^2 dt) per step for a mode of wavenumber k: small for the flow's
+// modes at the acoustic dt. Warm starts: the predictor from v^n extrapolated with the
+// last step's change, the corrector from 2 v* - v^n.
+template <int D>
 void FlowSolver<D>::step() {
     Particles& p = scene_.fluid;
     FluidFields<D>& f = fields_;
+    const bool implicit = settings_.implicit_viscosity;
+    viscous_stats_.step_iterations = 0;
+    viscous_stats_.step_relative_residual = 0;
 
     evaluate(); // rates at t^n
     TimeStep first{};
-    const Real dt = [&] {
+    {
         ScopedPhase timed(phase_times_, Phase::integration);
         first = evaluation_time_step();
         if (steps_ == 0) {
             dt_ = first.dt;
             limited_by_ = first.limited_by;
         }
-        // Predict to t^n + dt/2 from the rates at t^n.
-        const Real half = 0.5 * dt_;
+        // The start of the step; v_start still holds v^(n-1) for the warm start.
+        const Real extrapolation = implicit && previous_dt_ > 0 ? 0.5 * dt_ / previous_dt_ : 0;
         parallel_over(p.size(), [&](std::size_t a) {
             f.rho_start[a] = p.rho[a];
+            for (int d = 0; d < D; ++d) {
+                const Real v = p.v[d][a];
+                if (extrapolation != 0) {
+                    p.v[d][a] = v + extrapolation * (v - (*f.v_start[d])[a]);
+                }
+                (*f.v_start[d])[a] = v;
+                (*f.x_start[d])[a] = p.x[d][a];
+            }
+        });
+    }
+    const Real dt = dt_;
+    const Real half = 0.5 * dt;
+    if (implicit) {
+        solve_viscous_step(half, "predictor");
+    }
+    {
+        ScopedPhase timed(phase_times_, Phase::integration);
+        // Predict to t^n + dt/2 from the rates at t^n.
+        parallel_over(p.size(), [&](std::size_t a) {
             p.rho[a] += half * f.drho[a];
             for (int d = 0; d < D; ++d) {
-                (*f.v_start[d])[a] = p.v[d][a];
-                (*f.x_start[d])[a] = p.x[d][a];
-                p.v[d][a] += half * (*f.dv[d])[a];
+                if (!implicit) {
+                    p.v[d][a] = (*f.v_start[d])[a] + half * (*f.dv[d])[a];
+                }
                 p.x[d][a] += half * (*f.dx[d])[a];
             }
         });
         update_pressure();
         move_walls_to_time(time_ + half);
-        return dt_;
-    }();
+    }
 
     evaluate(); // rates at the predicted half step
     TimeStep second{};
     {
         ScopedPhase timed(phase_times_, Phase::integration);
         second = evaluation_time_step();
+        if (implicit) { // the corrector's warm start, 2 v* - v^n
+            parallel_over(p.size(), [&](std::size_t a) {
+                for (int d = 0; d < D; ++d) {
+                    p.v[d][a] = 2 * p.v[d][a] - (*f.v_start[d])[a];
+                }
+            });
+        }
+    }
+    if (implicit) {
+        solve_viscous_step(dt, "corrector");
+    }
+    {
+        ScopedPhase timed(phase_times_, Phase::integration);
         // Correct to t^n + dt/2 with those rates, then phi^(n+1) = 2 phi^(n+1/2) - phi^n,
         // that is phi^n + dt * rate*.
         parallel_over(p.size(), [&](std::size_t a) {
             p.rho[a] = f.rho_start[a] + dt * f.drho[a];
             for (int d = 0; d < D; ++d) {
-                p.v[d][a] = (*f.v_start[d])[a] + dt * (*f.dv[d])[a];
+                if (!implicit) {
+                    p.v[d][a] = (*f.v_start[d])[a] + dt * (*f.dv[d])[a];
+                }
                 p.x[d][a] = (*f.x_start[d])[a] + dt * (*f.dx[d])[a];
             }
         });
         time_ += dt;
         ++steps_;
+        previous_dt_ = dt;
         move_walls_to_time(time_);
     }
     if (settings_.density_filter_interval > 0 &&
@@ -286,8 +409,20 @@ template <int D>
 std::optional<Instability> FlowSolver<D>::check_stability() const {
     StabilityLimits limits;
     limits.rho0 = settings_.material.density;
-    return ecc::check_stability<D>(scene_.fluid, limits, scene_.lower, scene_.upper, scene_.walls,
-                                   wall_grid_);
+    if (auto problem = ecc::check_stability<D>(scene_.fluid, limits, scene_.lower, scene_.upper,
+                                               scene_.walls, wall_grid_)) {
+        return problem;
+    }
+    if (settings_.implicit_viscosity &&
+        viscous_stats_.failures >= static_cast<std::uint64_t>(settings_.cg_max_failures)) {
+        return Instability{"implicit viscous solve failed",
+                           fmt::format("{} solves did not reach cg_tolerance = {:.3g} in "
+                                       "cg_max_iterations = {} (cg_max_failures = {})",
+                                       viscous_stats_.failures, settings_.cg_tolerance,
+                                       settings_.cg_max_iterations, settings_.cg_max_failures),
+                           0};
+    }
+    return std::nullopt;
 }
 
 template class FlowSolver<2>;

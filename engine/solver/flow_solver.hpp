@@ -5,8 +5,10 @@
 // of Monaghan (1989) with two evaluations a step, the adaptive time step, moving
 // boundaries, the Shepard density filter, and the stability checks.
 //
-// The kernel and the kernel correction are chosen once, at construction, by
-// instantiating the passes for them; the rheology law is visited once per evaluation.
+// The kernel, the kernel correction and the viscous term are chosen once, at construction,
+// by instantiating the passes for them; the rheology law is visited once per evaluation.
+// With `implicit_viscosity` the pair-form viscous term and the wall friction are
+// integrated by backward Euler (the scheme: flow_solver.cpp, step()).
 #include <array>
 #include <functional>
 #include <optional>
@@ -14,16 +16,32 @@
 
 #include "core/phase_times.hpp"
 #include "neighbours/cell_grid.hpp"
+#include "solver/conjugate_gradient.hpp"
 #include "solver/flow_scene.hpp"
 #include "solver/fluid_fields.hpp"
 #include "solver/force_pass.hpp"
 #include "solver/solver_settings.hpp"
 #include "solver/stability_check.hpp"
+#include "solver/viscous_system.hpp"
 #include "sph/kernels.hpp"
 #include "sph/rheology.hpp"
 #include "time/time_step.hpp"
 
 namespace ecc {
+
+// The implicit viscous solves of a run so far (two a step: predictor and corrector).
+struct ViscousSolveStatistics {
+    std::uint64_t solves = 0;
+    std::uint64_t iterations = 0;    // CG iterations over all solves
+    std::uint64_t failures = 0;      // solves that did not reach the tolerance in the cap
+    int max_iterations = 0;          // the most iterations of one solve
+    Real max_relative_residual = 0;  // the largest final relative residual of one solve
+    int step_iterations = 0;         // the last step: its two solves' iterations, summed
+    Real step_relative_residual = 0; // the last step: the larger of its two final residuals
+};
+
+class CheckpointWriter;
+class CheckpointReader;
 
 template <int D>
 class FlowSolver {
@@ -45,6 +63,8 @@ public:
     std::uint64_t neighbour_rebuilds() const { return rebuilds_; }
     // Wall time of the solver's phases so far.
     const PhaseTimes& phase_times() const { return phase_times_; }
+    // The implicit viscous solves so far (all zero with the explicit viscous term).
+    const ViscousSolveStatistics& viscous_solve_statistics() const { return viscous_stats_; }
 
     const FlowScene<D>& scene() const { return scene_; }
     const Particles& fluid() const { return scene_.fluid; }
@@ -55,8 +75,16 @@ public:
     const CellGrid<D>& fluid_grid() const { return grid_; }
     const CellGrid<D>& wall_grid() const { return wall_grid_; }
 
-    // The first problem in the current state, if any (stability_check.hpp).
+    // The first problem in the current state, if any (stability_check.hpp); with the
+    // implicit viscous step also cg_max_failures solves that did not converge.
     std::optional<Instability> check_stability() const;
+
+    // The complete state into a checkpoint and back (flow_solver_checkpoint.cpp): every
+    // registered particle field, the fibre links, the boundary particles, the grids' build
+    // positions, time, dt, step and the counters. restore_state() expects a solver built
+    // from the same case and configuration; it throws InputError on a mismatch.
+    void save_state(CheckpointWriter& out) const;
+    void restore_state(CheckpointReader& in);
 
 private:
     using KernelVariant = std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>;
@@ -64,6 +92,10 @@ private:
     void move_walls_to_time(Real t);
     TimeStep evaluation_time_step() const;
     void update_pressure();
+    // Backward Euler for the viscous term over `interval` from v_start with the explicit
+    // rates dv (viscous_system.hpp), at the state of the last evaluation; p.v holds the
+    // initial guess and gets the solution. `stage` names the solve in a warning.
+    void solve_viscous_step(Real interval, const char* stage);
 
     FlowScene<D> scene_;
     SolverSettings settings_;
@@ -71,9 +103,16 @@ private:
     KernelVariant kernel_;
     Rheology rheology_;
     ForceModels<D> models_;
+    WallForceModel<D> wall_friction_; // the implicit step's (force_pass's has nu_w = 0 then)
     CellGrid<D> grid_;
     CellGrid<D> wall_grid_;
     std::function<void()> passes_; // the instantiation for the run's kernel and correction
+    std::function<void(Real)> assemble_viscous_; // viscous_system_ for an interval
+    ViscousSystem<D> viscous_system_;
+    ConjugateGradient<D> conjugate_gradient_;
+    std::array<AlignedVector<Real>, D> viscous_rhs_;
+    ViscousSolveStatistics viscous_stats_;
+    Real previous_dt_ = 0;
     std::optional<FibreLinkTimeStep> link_time_step_;
     AlignedVector<Real> pair_rate_;
     AlignedVector<Real> scratch_;

@@ -11,6 +11,11 @@
 // grad_a W; both are one factor per particle, applied after the sums. With `gradient`
 // the a-side terms use L_a grad W and the b-side terms L_b grad W (model.md section 3);
 // the pair terms Pi and T, which belong to neither side, use the mean (L_a + L_b)/2.
+//
+// The viscous term (ViscousTerm): the stress divergence above; or the pair form
+// sum_b m_b g_ab (v_b - v_a) of solver/pair_viscosity.hpp (raw kernel, uncorrected); or
+// none, when the implicit step adds it (and then the wall model comes without friction:
+// solver/viscous_system.hpp takes both).
 #include <array>
 
 #include <Eigen/Dense>
@@ -20,6 +25,7 @@
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
 #include "solver/fluid_fields.hpp"
+#include "solver/pair_viscosity.hpp"
 #include "solver/solver_settings.hpp"
 #include "sph/artificial_viscosity.hpp"
 #include "sph/equation_of_state.hpp"
@@ -27,6 +33,8 @@
 #include "sph/tensile_correction.hpp"
 
 namespace ecc {
+
+enum class ViscousTerm { stress_divergence, pair, implicit };
 
 // What pass 2 needs besides the particles: the material and pair-term models and the
 // boundary. `tensile_weight` is 1 with the tensile correction and 0 without.
@@ -49,18 +57,20 @@ struct ForceSums {
     std::array<T, D> raw_pair_term; // sum m_b (Pi + T) g (a side's share)
     std::array<T, D> b_side;        // sum m_b [-(P_b/rho_b^2 + share Pi) gb + tau_b/rho_b^2 gb]
     std::array<T, D> xsph;          // sum m_b / rho_ab (v_b - v_a) W
+    std::array<T, D> pair_viscous;  // sum m_b g_ab (v_b - v_a) (pair form)
     T pair_rate;                    // max of v_ab . r_ab / (r_ab^2 + 0.01 h^2)
     ForceSums() : pair_rate(T(0)) {
         raw_gradient.fill(T(0));
         raw_pair_term.fill(T(0));
         b_side.fill(T(0));
         xsph.fill(T(0));
+        pair_viscous.fill(T(0));
     }
 };
 
 } // namespace detail
 
-template <int D, class Kernel, KernelCorrection Correction>
+template <int D, class Kernel, KernelCorrection Correction, ViscousTerm Viscous>
 void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 const BoundaryParticles& walls, const CellGrid<D>& wall_grid, const Kernel& w,
                 const ForceModels<D>& m, AlignedVector<Real>& pair_rate) {
@@ -71,7 +81,9 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
     // The share of the pair terms on the a side (the rest goes with L_b on the b side).
     constexpr Real a_share = matrix_correction ? 0.5 : 1.0;
     constexpr int nt = FluidFields<D>::stress_components;
+    constexpr bool stress_divergence = Viscous == ViscousTerm::stress_divergence;
     const Real support2 = w.support_radius() * w.support_radius();
+    const Real eta2 = 0.0025 * support2; // 0.01 h^2
 
     pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
         std::array<Real, D> xa, va;
@@ -80,6 +92,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             va[d] = p.v[d][a];
         }
         const Real rho_a = p.rho[a];
+        const Real mu_a = f.mu_eff[a];
         const Real c_a = m.eos.sound_speed(rho_a);
         const Real tensile_a =
             m.tensile_weight * TensileCorrection::particle_coefficient(p.p[a], rho_a);
@@ -128,14 +141,26 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             }
             const T pressure_b = p_b * inv_rho2_b + T(1 - a_share) * pair_term;
             std::array<T, nt> tau_b;
-            for (int k = 0; k < nt; ++k) {
-                tau_b[k] = load<T>(*f.stress[k], b) * inv_rho2_b;
+            if constexpr (stress_divergence) {
+                for (int k = 0; k < nt; ++k) {
+                    tau_b[k] = load<T>(*f.stress[k], b) * inv_rho2_b;
+                }
             }
             const T xsph_weight = mass / (T(0.5) * (T(rho_a) + rho_b)) * kernel;
+            T pair_viscous(0);
+            if constexpr (Viscous == ViscousTerm::pair) {
+                pair_viscous = mass * pair_viscous_coupling(T(mu_a), load<T>(f.mu_eff, b), T(rho_a),
+                                                            rho_b, factor, r2, eta2);
+            }
             for (int i = 0; i < D; ++i) {
                 T viscous_b(0);
-                for (int j = 0; j < D; ++j) {
-                    viscous_b = viscous_b + tau_b[stress_index<D>(i, j)] * gb[j];
+                if constexpr (stress_divergence) {
+                    for (int j = 0; j < D; ++j) {
+                        viscous_b = viscous_b + tau_b[stress_index<D>(i, j)] * gb[j];
+                    }
+                }
+                if constexpr (Viscous == ViscousTerm::pair) {
+                    s.pair_viscous[i] = s.pair_viscous[i] + pair_viscous * dv[i];
                 }
                 s.raw_gradient[i] = s.raw_gradient[i] + mass * g[i];
                 s.raw_pair_term[i] = s.raw_pair_term[i] + mass * pair_term * g[i];
@@ -168,15 +193,23 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             b_side = l * b_side; // the b side shares the a side's factor
         }
         const Vector corrected = l * gradient_sum;
-        Matrix tau_a;
-        for (int i = 0; i < D; ++i) {
-            for (int j = 0; j < D; ++j) {
-                tau_a(i, j) = (*f.stress[stress_index<D>(i, j)])[a] / (rho_a * rho_a);
+        // The viscous acceleration (0 when the implicit step adds it).
+        Vector viscous = Vector::Zero();
+        if constexpr (stress_divergence) {
+            Matrix tau_a;
+            for (int i = 0; i < D; ++i) {
+                for (int j = 0; j < D; ++j) {
+                    tau_a(i, j) = (*f.stress[stress_index<D>(i, j)])[a] / (rho_a * rho_a);
+                }
+            }
+            viscous = tau_a * corrected;
+        } else if constexpr (Viscous == ViscousTerm::pair) {
+            for (int i = 0; i < D; ++i) {
+                viscous(i) = total(batch_sums.pair_viscous[i]) + scalar_sums.pair_viscous[i];
             }
         }
         const Real pressure_a = p.p[a] / (rho_a * rho_a);
-        Vector acceleration =
-            -pressure_a * corrected + tau_a * corrected - a_share * (l * pair_sum) + b_side;
+        Vector acceleration = -pressure_a * corrected + viscous - a_share * (l * pair_sum) + b_side;
 
         // Walls: the boundary particles of the same cells (same grid geometry).
         WallForceTarget<D> target;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
+
 namespace ecc {
 
 SolverDefaults default_solver_settings(int dimension) {
@@ -46,7 +48,23 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .real("hb_index", 1.0, "", "Herschel-Bulkley flow index n", 0.05, 3.0)
         .real("wall_viscosity", d.wall_viscosity, "", "wall friction coefficient nu_w", 0.0, 100.0)
         .real("wall_velocity_gain", 20.0, "", "K of the wall force's eps_u", 0.0, 1000.0)
-        .choice("depth_ramp", d.depth_ramp, {"sphysics", "uniform"}, "wall force depth factor eps_z");
+        .choice("depth_ramp", d.depth_ramp, {"sphysics", "uniform"},
+                "wall force depth factor eps_z")
+        .choice("viscosity_solver", d.viscosity_solver, {"explicit", "implicit"},
+                "viscous term and wall friction: explicit, or backward Euler solved by CG")
+        .choice(
+            "viscous_form", d.viscous_form, {"stress_divergence", "pair"},
+            "viscous term: two-pass stress divergence, or the Morris pair form (implicit: pair)")
+        .real("cg_tolerance", 1e-6, "", "implicit viscous solve: relative residual to reach", 1e-14,
+              1e-1)
+        .integer("cg_max_iterations", 500, "implicit viscous solve: iteration cap", 1, 1000000)
+        .integer("cg_max_failures", 10,
+                 "implicit viscous solve: the run stops after this many unconverged solves", 1,
+                 1000000000)
+        // The run loop's (solver/flow_run.cpp), for every flow case.
+        .real("checkpoint_interval_min", 10.0, "min",
+              "wall-clock minutes between checkpoints (checkpoint.bin); 0: only at the end", 0.0,
+              1e6);
 }
 
 namespace {
@@ -102,6 +120,17 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
     s.wall_viscosity = c.real("wall_viscosity");
     s.wall_velocity_gain = c.real("wall_velocity_gain");
     s.sphysics_depth_ramp = c.text("depth_ramp") == "sphysics";
+    s.viscous_form = pick<ViscousForm>(
+        c.text("viscous_form"),
+        {{"stress_divergence", ViscousForm::stress_divergence}, {"pair", ViscousForm::pair}});
+    s.implicit_viscosity = c.text("viscosity_solver") == "implicit";
+    if (s.implicit_viscosity && s.viscous_form != ViscousForm::pair) {
+        throw InputError("viscosity_solver = implicit needs viscous_form = pair (the implicit "
+                         "operator is the pair-form SPH Laplacian, model.md section 6)");
+    }
+    s.cg_tolerance = c.real("cg_tolerance");
+    s.cg_max_iterations = static_cast<int>(c.integer("cg_max_iterations"));
+    s.cg_max_failures = static_cast<int>(c.integer("cg_max_failures"));
     return s;
 }
 

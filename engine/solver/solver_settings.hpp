@@ -13,6 +13,11 @@ namespace ecc {
 
 enum class KernelCorrection { shepard, gradient, none };
 
+// The discrete viscous term (model.md sections 3 and 6): `stress_divergence` is the
+// two-pass form sum_b m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . grad W~; `pair` the single-pass
+// SPH Laplacian of Morris et al. (1997) with the pair viscosity mu_ab (solver/pair_viscosity.hpp).
+enum class ViscousForm { stress_divergence, pair };
+
 // Defaults a case may change before the keys are declared (the verification cases use
 // water, other rheologies, other coef_c).
 struct SolverDefaults {
@@ -30,6 +35,8 @@ struct SolverDefaults {
     Real wall_viscosity = 0.2;
     std::string depth_ramp = "sphysics";
     std::string kernel_correction = "shepard";
+    std::string viscosity_solver = "explicit";      // or "implicit"
+    std::string viscous_form = "stress_divergence"; // or "pair"
 };
 
 SolverDefaults default_solver_settings(int dimension);
@@ -38,7 +45,8 @@ SolverDefaults default_solver_settings(int dimension);
 // coef_c, gravity, artificial_viscosity, tensile_correction, xsph_epsilon,
 // density_filter_interval, cfl, viscous_dt_coefficient, neighbour_skin, rheology, rho0,
 // mu_B, tau_B, mu0_over_muB, papanastasiou_m, hb_consistency, hb_index, wall_viscosity,
-// wall_velocity_gain, depth_ramp.
+// wall_velocity_gain, depth_ramp, viscosity_solver, viscous_form, cg_tolerance,
+// cg_max_iterations, cg_max_failures.
 void add_solver_parameters(ParameterSchema& schema, const SolverDefaults& defaults);
 
 struct SolverSettings {
@@ -63,8 +71,18 @@ struct SolverSettings {
     Real wall_viscosity = 0.2;
     Real wall_velocity_gain = 20;
     bool sphysics_depth_ramp = true;
+    ViscousForm viscous_form = ViscousForm::stress_divergence;
+    // Backward Euler for the pair-form viscous term and the wall friction, solved by
+    // preconditioned conjugate gradient (solver/viscous_system.hpp, conjugate_gradient.hpp);
+    // needs the pair form.
+    bool implicit_viscosity = false;
+    Real cg_tolerance = 1e-6;    // relative residual |b - A x| / |b| of a solve
+    int cg_max_iterations = 500; // a solve that has not converged by then has failed
+    int cg_max_failures = 10;    // the run stops at this many failed solves
 };
 
+// Throws InputError if viscosity_solver = implicit with viscous_form = stress_divergence
+// (the implicit operator is the pair form: model.md section 6, "Note for the implicit step").
 SolverSettings read_solver_settings(const Config& config, int dimension);
 
 } // namespace ecc

@@ -70,10 +70,6 @@ TEST_F(CommandLineTest, UnknownCase) {
     expect_bad_input("--case no-such-case", {"no-such-case", "unknown case"});
 }
 
-TEST_F(CommandLineTest, CaseNotYetBuilt) {
-    expect_bad_input("--case ubox", {"ubox", "not yet built"});
-}
-
 TEST_F(CommandLineTest, UnknownKeyInFile) {
     const auto f = file("a.toml", "dx = 0.004\n\n[material]\nrho0 = 2000.0\n");
     expect_bad_input("--case kernel-check-3d --config " + f.string(),

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "boundary/wall_sampling.hpp"
@@ -170,6 +171,59 @@ TEST(WallSampling, OpenBox3dDuplicatesEdgesAndCornersOncePerWall) {
         EXPECT_GT(dot(s.normal, Vec3{0.15, 0.075, 0.075} - s.position), 0);
         expect_orthonormal_frame(s, 3);
     }
+}
+
+TEST(WallSampling, PlanarPolygonOfARectangleIsTheRectangle) {
+    // The same rows and particles as sample_rectangle, in the same order.
+    const auto polygon = sample_planar_polygon(
+        {{0, 0, 0}, {0.02, 0, 0}, {0.02, 0, 0.01}, {0, 0, 0.01}}, dx, {0, 1, 0});
+    const auto rectangle = sample_rectangle({0, 0, 0}, {0.02, 0, 0}, {0, 0, 0.01}, dx, {0, 1, 0});
+    ASSERT_EQ(polygon.size(), rectangle.size());
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        EXPECT_NEAR(norm(polygon[i].position - rectangle[i].position), 0, 1e-15) << i;
+        EXPECT_EQ(polygon[i].normal, (Vec3{0, 1, 0}));
+        for (int k = 0; k < 4; ++k) {
+            EXPECT_NEAR(polygon[i].spacing[k], rectangle[i].spacing[k], 1e-15);
+        }
+        expect_orthonormal_frame(polygon[i], 3);
+    }
+}
+
+TEST(WallSampling, PlanarPolygonRowsSpanTheFunnelFace) {
+    // The V-funnel's face: an outlet 30 wide and 30 high under a taper to 270 over 240 (mm),
+    // in the plane y = 0 with the fluid at +y.
+    const Real wo = 0.015, wt = 0.135, neck = 0.03, top = 0.27, step = 0.004;
+    const auto samples = sample_planar_polygon(
+        {{-wo, 0, 0}, {wo, 0, 0}, {wo, 0, neck}, {wt, 0, top}, {-wt, 0, top}, {-wo, 0, neck}}, step,
+        {0, 1, 0});
+    const int rows = sample_intervals(top, step);
+    const Real row_step = top / rows;
+    std::map<long, std::pair<Real, Real>> extent; // row -> (min x, max x)
+    for (const auto& s : samples) {
+        EXPECT_EQ(s.position[1], 0);
+        EXPECT_EQ(s.normal, (Vec3{0, 1, 0}));
+        EXPECT_NEAR(s.spacing[2], row_step, 1e-15);
+        expect_orthonormal_frame(s, 3);
+        const long row = std::lround(s.position[2] / row_step);
+        EXPECT_NEAR(s.position[2], row * row_step, 1e-12);
+        auto [it, fresh] = extent.try_emplace(row, s.position[0], s.position[0]);
+        it->second.first = std::min(it->second.first, s.position[0]);
+        it->second.second = std::max(it->second.second, s.position[0]);
+    }
+    ASSERT_EQ(extent.size(), static_cast<std::size_t>(rows + 1));
+    for (const auto& [row, range] : extent) { // each row reaches the outline on both sides
+        const Real z = row * row_step;
+        const Real half = z <= neck ? wo : wo + (wt - wo) * (z - neck) / (top - neck);
+        EXPECT_NEAR(range.first, -half, 1e-12) << z;
+        EXPECT_NEAR(range.second, half, 1e-12) << z;
+    }
+}
+
+TEST(WallSampling, PlanarPolygonRejectsABentOutline) {
+    EXPECT_THROW(sample_planar_polygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 1}}, dx, {0, 0, 1}),
+                 std::invalid_argument);
+    EXPECT_THROW(sample_planar_polygon({{0, 0, 0}, {1, 0, 0}}, dx, {0, 0, 1}),
+                 std::invalid_argument);
 }
 
 } // namespace

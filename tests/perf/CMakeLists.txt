@@ -8,20 +8,23 @@
 # FMA: 4-wide xsimd batches, the same code shape as the 8-wide AVX-512 one). Only the
 # solver's part is compiled: the command line, the I/O, the analysis, the bridging model,
 # the cases' geometry and measurements (scene/, measure/) and the run loop with its output
-# (solver/flow_run.cpp) are left out (about a fifth of a full build's compile time).
+# and its checkpoints (solver/flow_run.cpp, run_checkpoint.cpp) are left out (about a fifth of a full build's compile time).
 # Counts depend on the compiler and the optimisation level, so the check exists only in a
 # Release build without sanitizers.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT ECC_SANITIZE)
     file(GLOB_RECURSE _portable_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.cpp)
     list(FILTER _portable_sources EXCLUDE REGEX
-         "/engine/(app|analysis|bridging|io|measure|scene)/|/engine/solver/flow_run\\.cpp$")
+         "/engine/(app|analysis|bridging|io|measure|scene)/|/engine/solver/(flow_run|run_checkpoint)\\.cpp$")
+    # The checkpoint format: the solver's state I/O (flow_solver_checkpoint.cpp) needs it.
+    list(APPEND _portable_sources ${PROJECT_SOURCE_DIR}/engine/io/checkpoint.cpp
+         ${PROJECT_SOURCE_DIR}/engine/io/atomic_file.cpp)
     add_library(ecc_portable STATIC ${_portable_sources})
     target_include_directories(ecc_portable PUBLIC ${PROJECT_SOURCE_DIR}/engine)
     target_compile_definitions(ecc_portable PUBLIC ECC_VERSION="${PROJECT_VERSION}")
     target_compile_options(ecc_portable PUBLIC -Wall -Wextra -Wpedantic -march=x86-64-v3)
     target_link_libraries(ecc_portable
         PUBLIC Eigen3::Eigen xsimd TBB::tbb fmt::fmt spdlog::spdlog tomlplusplus::tomlplusplus
-               nlohmann_json::nlohmann_json CLI11::CLI11)
+               nlohmann_json::nlohmann_json CLI11::CLI11 ZLIB::ZLIB)
 
     add_executable(instructions_per_step ${PROJECT_SOURCE_DIR}/bench/instructions_per_step.cpp)
     target_include_directories(instructions_per_step PRIVATE ${PROJECT_SOURCE_DIR})

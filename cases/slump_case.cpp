@@ -1,0 +1,117 @@
+// The slump-flow test (cases.md): a cone frustum on a plate, filled and lifted at 0.1 m/s
+// from t = 0; the material spreads on the plate until the flow stops (or t_end = 15.5 s).
+//
+// Monitors: spread_m (d), Gamma. Indices: spread_m (final d), Gamma
+// ((d^2 - d0^2)/d0^2, d0 the cone's bottom diameter), t500_s (the first time d >= 0.5 m,
+// when it gets there), flow_stopped and flow_stop_s (measure/flow_stop.hpp).
+#include "cases/slump_case.hpp"
+
+#include <fmt/format.h>
+
+#include "cases/workability_common.hpp"
+#include "measure/first_time.hpp"
+#include "measure/spread.hpp"
+
+namespace ecc {
+
+namespace {
+
+SlumpCone read_cone(const Config& c) {
+    SlumpCone cone;
+    cone.top_diameter = c.real("cone_top_diameter");
+    cone.bottom_diameter = c.real("cone_bottom_diameter");
+    cone.height = c.real("cone_height");
+    cone.plate_width = c.real("plate_width");
+    cone.lift_speed = c.real("cone_lift_speed");
+    cone.lift_clearance = c.real("cone_lift_clearance");
+    require(cone.plate_width > cone.bottom_diameter,
+            fmt::format("plate_width: {} m must exceed cone_bottom_diameter {} m", cone.plate_width,
+                        cone.bottom_diameter));
+    return cone;
+}
+
+template <int D>
+FlowScene<D> slump_scene(const Config& c, const SolverSettings& s) {
+    return workability_scene<D>(slump_cone_geometry<D>(read_cone(c), s.dx), c, s);
+}
+
+template <int D>
+void run_slump(RunContext& context) {
+    const Config& c = context.config;
+    const SolverSettings s = read_solver_settings(c, D);
+    FlowScene<D> scene = slump_scene<D>(c, s);
+    const Real d0 = c.real("cone_bottom_diameter"), dx = s.dx;
+    struct History {
+        Real spread = 0;
+        FirstTime t500{0.5, Reaching::at_least};
+    };
+    auto history = std::make_shared<History>();
+    FlowMeasurements<D> m;
+    m.columns = {"spread_m", "Gamma"};
+    m.sample = [=](const FlowSolver<D>& solver) {
+        const Real d = spread_diameter<D>(solver.fluid(), 0, dx);
+        return std::vector<Real>{d, deformability_index(d, d0)};
+    };
+    m.after_step = [=](const FlowSolver<D>& solver) {
+        history->spread = spread_diameter<D>(solver.fluid(), 0, dx);
+        history->t500.observe(solver.time(), history->spread);
+    };
+    const auto stop = watch_flow_stop<D>(m, c, scene);
+    m.finish = [=](const FlowSolver<D>& solver, RunSummary& summary) {
+        const Real d = spread_diameter<D>(solver.fluid(), 0, dx);
+        summary.indices["spread_m"] = d;
+        summary.indices["Gamma"] = deformability_index(d, d0);
+        if (history->t500.reached()) {
+            summary.indices["t500_s"] = history->t500.time();
+        }
+        record_flow_stop(*stop, summary);
+    };
+    run_flow<D>(context, std::move(scene), s, m);
+}
+
+} // namespace
+
+CaseDefinition slump_case(const SlumpCaseDefaults& d) {
+    const int dimension = d.dimension;
+    auto parameters = [d] {
+        SolverDefaults solver = default_solver_settings(d.dimension);
+        solver.dx = d.dx;
+        solver.t_end = 15.5;
+        solver.output_interval = d.output_interval;
+        FibreDefaults fibres = default_fibre_parameters(d.dimension);
+        fibres.count = d.fibre_count;
+        ParameterSchema s = workability_schema(solver, fibres);
+        s.real("cone_top_diameter", d.cone.top_diameter, "m", "the cone's top inner diameter", 1e-3,
+               10.0)
+            .real("cone_bottom_diameter", d.cone.bottom_diameter, "m",
+                  "the cone's bottom inner diameter d0", 1e-3, 10.0)
+            .real("cone_height", d.cone.height, "m", "the cone's height (the fill height)", 1e-3,
+                  10.0)
+            .real("plate_width", d.cone.plate_width, "m",
+                  d.dimension == 2 ? "the plate's length, centred on the cone"
+                                   : "the side of the square plate, centred on the cone",
+                  1e-3, 100.0)
+            .real("cone_lift_speed", d.cone.lift_speed, "m/s", "the cone is lifted at this speed",
+                  1e-4, 100.0)
+            .real("cone_lift_clearance", d.cone.lift_clearance, "m",
+                  "the cone is removed once lifted this far", 1e-4, 100.0);
+        return s;
+    };
+    return {
+        .name = d.name,
+        .description = d.description,
+        .parameters = parameters,
+        .run = dimension == 2 ? std::function<void(RunContext&)>(run_slump<2>) : run_slump<3>,
+    };
+}
+
+SceneBuilder slump_scene_builder(int dimension) {
+    return [dimension](const Config& c) -> AnyFlowScene {
+        if (dimension == 2) {
+            return slump_scene<2>(c, read_solver_settings(c, 2));
+        }
+        return slump_scene<3>(c, read_solver_settings(c, 3));
+    };
+}
+
+} // namespace ecc

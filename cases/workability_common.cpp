@@ -1,0 +1,67 @@
+#include "cases/workability_common.hpp"
+
+#include "core/error.hpp"
+
+namespace ecc {
+
+ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefaults& fibres) {
+    ParameterSchema s;
+    add_solver_parameters(s, solver);
+    add_fibre_parameters(s, fibres);
+    s.integer("seed", 1, "seed of the fibre draws", 0, 4294967295.0);
+    add_flow_stop_parameters(s);
+    return s;
+}
+
+void add_release_parameters(ParameterSchema& s, const std::string& part,
+                            const std::string& how_it_moves) {
+    s.real(part + "_removal_time", 0.0, "s", "when the " + part + " is taken away", 0.0, 1e4)
+        .real(part + "_speed", 0.0, "m/s",
+              "0: the " + part + " is removed instantly; else it is " + how_it_moves +
+                  " at this speed, then removed",
+              0.0, 100.0);
+}
+
+PartRelease read_release(const Config& c, const std::string& part) {
+    return {c.real(part + "_removal_time"), c.real(part + "_speed")};
+}
+
+template <int D>
+FlowScene<D> workability_scene(const SceneGeometry<D>& geometry, const Config& c,
+                               const SolverSettings& s) {
+    return assemble_flow_scene<D>(geometry, s, read_fibre_parameters(c),
+                                  static_cast<std::uint64_t>(c.integer("seed")));
+}
+
+void require(bool condition, const std::string& message) {
+    if (!condition) {
+        throw InputError(message);
+    }
+}
+
+template <int D>
+std::shared_ptr<FlowStopDetector> watch_flow_stop(FlowMeasurements<D>& m, const Config& c,
+                                                  const FlowScene<D>& scene) {
+    auto detector =
+        std::make_shared<FlowStopDetector>(read_flow_stop_criterion(c), release_time(scene.parts));
+    auto earlier = m.after_step;
+    m.after_step = [detector, earlier](const FlowSolver<D>& solver) {
+        if (earlier) {
+            earlier(solver);
+        }
+        detector->observe(solver.time(), largest_speed<D>(solver.fluid()));
+    };
+    m.stop_when = [detector](const FlowSolver<D>&) { return detector->stopped(); };
+    return detector;
+}
+
+template FlowScene<2> workability_scene<2>(const SceneGeometry<2>&, const Config&,
+                                           const SolverSettings&);
+template FlowScene<3> workability_scene<3>(const SceneGeometry<3>&, const Config&,
+                                           const SolverSettings&);
+template std::shared_ptr<FlowStopDetector> watch_flow_stop<2>(FlowMeasurements<2>&, const Config&,
+                                                              const FlowScene<2>&);
+template std::shared_ptr<FlowStopDetector> watch_flow_stop<3>(FlowMeasurements<3>&, const Config&,
+                                                              const FlowScene<3>&);
+
+} // namespace ecc

@@ -1,0 +1,57 @@
+#include "measure/specimen_sections.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "app/analyse_command.hpp"
+#include "fibres/fibre_statistics.hpp"
+
+namespace ecc {
+
+std::vector<analysis::FibreChain> specimen_fibres(const Particles& p,
+                                                  const analysis::SpecimenBox& box) {
+    std::vector<analysis::FibreChain> inside;
+    for (analysis::FibreChain chain : fibre_chains(p).chains) {
+        bool within = true;
+        for (Eigen::Vector3d& x : chain.points) {
+            if (p.dimension() == 2) {
+                x = {x.x(), 0.5 * (box.lo.y() + box.hi.y()), x.y()};
+            }
+            within = within && (x.array() >= box.lo.array()).all() &&
+                     (x.array() <= box.hi.array()).all();
+        }
+        if (within) {
+            inside.push_back(std::move(chain));
+        }
+    }
+    return inside;
+}
+
+void analyse_specimen(const Particles& p, const analysis::SectionsReportInputs& inputs,
+                      const std::filesystem::path& out_dir, RunSummary& summary) {
+    const std::vector<analysis::FibreChain> fibres = specimen_fibres(p, inputs.box);
+    summary.indices["sections_fibres"] = static_cast<double>(fibres.size());
+    if (fibres.empty()) {
+        return;
+    }
+    const analysis::SpecimenSections result = analyse_and_report_sections(fibres, inputs, out_dir);
+    double theta = 0, peak = 0, weakest = std::numeric_limits<double>::infinity();
+    std::size_t crossed = 0;
+    for (const analysis::SectionResult& section : result.sections) {
+        if (section.count() > 0) {
+            theta += section.orientation_factor;
+            ++crossed;
+        }
+        peak += section.peak.stress;
+        weakest = std::min(weakest, section.peak.stress);
+    }
+    summary.indices["sections_orientation_factor_mean"] =
+        crossed > 0 ? theta / static_cast<double>(crossed) : 0;
+    if (!result.sections.empty()) {
+        summary.indices["sections_peak_stress_mean_Pa"] =
+            peak / static_cast<double>(result.sections.size());
+        summary.indices["sections_peak_stress_min_Pa"] = weakest;
+    }
+}
+
+} // namespace ecc
