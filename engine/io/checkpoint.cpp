@@ -79,6 +79,9 @@ void CheckpointReader::bytes(void* out, std::size_t n) {
     if (n > payload_.size() - position_) {
         mismatch("its payload ends early (it does not match this case)");
     }
+    if (n == 0) {
+        return; // an empty array: `out` may be null, which memcpy must not get
+    }
     std::memcpy(out, payload_.data() + position_, n);
     position_ += n;
 }
