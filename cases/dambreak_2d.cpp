@@ -14,6 +14,7 @@
 
 #include "app/case_registry.hpp"
 #include "boundary/wall_sampling.hpp"
+#include "measure/time_history.hpp"
 #include "scene/lattice_fill.hpp"
 #include "solver/flow_run.hpp"
 
@@ -77,48 +78,40 @@ Real front_of(const FlowSolver<2>& solver) {
     return *std::max_element(x.begin(), x.end()) + 0.5 * solver.settings().dx;
 }
 
-struct FrontHistory {
-    std::vector<SurgePoint> points; // Z(T) after every step
-    Real at(Real time) const {      // linear interpolation
-        auto it = std::lower_bound(points.begin(), points.end(), time,
-                                   [](const SurgePoint& p, Real t) { return p.time < t; });
-        if (it == points.begin()) {
-            return it->front;
+// The largest relative difference |Z - Z_exp| / Z_exp over the experimental points with
+// T <= up_to that the history covers.
+Real worst_error(const TimeHistory& front, const std::vector<SurgePoint>& experiment, Real up_to) {
+    Real worst = 0;
+    for (const auto& e : experiment) {
+        if (e.time <= up_to && e.time <= front.last_time()) {
+            worst = std::max(worst, std::abs(front.at(e.time) - e.front) / e.front);
         }
-        if (it == points.end()) {
-            return points.back().front;
-        }
-        const auto& lo = *(it - 1);
-        return lo.front + (it->front - lo.front) * (time - lo.time) / (it->time - lo.time);
     }
-    Real worst_error(const std::vector<SurgePoint>& experiment, Real up_to) const {
-        Real worst = 0;
-        for (const auto& e : experiment) {
-            if (e.time <= up_to && e.time <= points.back().time) {
-                worst = std::max(worst, std::abs(at(e.time) - e.front) / e.front);
-            }
-        }
-        return worst;
-    }
-};
+    return worst;
+}
 
 void run(RunContext& context) {
     const SolverSettings s = read_solver_settings(context.config, 2);
     const Real a = context.config.real("column_width");
     const Real time_scale = std::sqrt(2 * s.gravity / a);
-    auto history = std::make_shared<FrontHistory>();
-    history->points.push_back({0, 1}); // the front starts at the column's face, Z = 1
+    auto history = std::make_shared<TimeHistory>(); // Z(T) after every step
+    history->record(0, 1);                          // the front starts at the column's face, Z = 1
     FlowMeasurements<2> m;
     m.columns = {"T", "front_Z"};
     m.sample = [=](const FlowSolver<2>& solver) {
         return std::vector<Real>{solver.time() * time_scale, front_of(solver) / a};
     };
-    m.after_step = [=](const FlowSolver<2>& solver) {
-        history->points.push_back({solver.time() * time_scale, front_of(solver) / a});
-    };
+    add_step_observer<2>(
+        m,
+        [=](const FlowSolver<2>& solver) {
+            history->record(solver.time() * time_scale, front_of(solver) / a);
+        },
+        [history](std::vector<Real>& state) { history->save(state); },
+        [history](MeasureStateReader& state) { history->restore(state); });
     m.finish = [=](const FlowSolver<2>&, RunSummary& summary) {
-        summary.indices["front_error_max_koshizuka_oka"] = history->worst_error(koshizuka_oka, 2.5);
-        summary.indices["front_error_max_martin_moyce"] = history->worst_error(martin_moyce, 2.5);
+        summary.indices["front_error_max_koshizuka_oka"] =
+            worst_error(*history, koshizuka_oka, 2.5);
+        summary.indices["front_error_max_martin_moyce"] = worst_error(*history, martin_moyce, 2.5);
         summary.indices["front_Z_at_T2"] = history->at(2.0);
     };
     run_flow<2>(context, dambreak_scene(context.config, s), s, m);

@@ -41,28 +41,27 @@ void run_slump(RunContext& context) {
     const SolverSettings s = read_solver_settings(c, D);
     FlowScene<D> scene = slump_scene<D>(c, s);
     const Real d0 = c.real("cone_bottom_diameter"), dx = s.dx;
-    struct History {
-        Real spread = 0;
-        FirstTime t500{0.5, Reaching::at_least};
-    };
-    auto history = std::make_shared<History>();
+    auto t500 = std::make_shared<FirstTime>(0.5, Reaching::at_least);
     FlowMeasurements<D> m;
     m.columns = {"spread_m", "Gamma"};
     m.sample = [=](const FlowSolver<D>& solver) {
         const Real d = spread_diameter<D>(solver.fluid(), 0, dx);
         return std::vector<Real>{d, deformability_index(d, d0)};
     };
-    m.after_step = [=](const FlowSolver<D>& solver) {
-        history->spread = spread_diameter<D>(solver.fluid(), 0, dx);
-        history->t500.observe(solver.time(), history->spread);
-    };
+    add_step_observer<D>(
+        m,
+        [=](const FlowSolver<D>& solver) {
+            t500->observe(solver.time(), spread_diameter<D>(solver.fluid(), 0, dx));
+        },
+        [t500](std::vector<Real>& state) { t500->save(state); },
+        [t500](MeasureStateReader& state) { t500->restore(state); });
     const auto stop = watch_flow_stop<D>(m, c, scene);
     m.finish = [=](const FlowSolver<D>& solver, RunSummary& summary) {
         const Real d = spread_diameter<D>(solver.fluid(), 0, dx);
         summary.indices["spread_m"] = d;
         summary.indices["Gamma"] = deformability_index(d, d0);
-        if (history->t500.reached()) {
-            summary.indices["t500_s"] = history->t500.time();
+        if (t500->reached()) {
+            summary.indices["t500_s"] = t500->time();
         }
         record_flow_stop(*stop, summary);
     };

@@ -15,6 +15,7 @@
 #include "cases/workability_common.hpp"
 #include "measure/discharge.hpp"
 #include "measure/first_time.hpp"
+#include "measure/running_maximum.hpp"
 #include "scene/v_funnel.hpp"
 
 namespace ecc {
@@ -78,7 +79,17 @@ void run(RunContext& context) {
     struct History {
         FirstTime below_half_percent{0.005, Reaching::below};
         FirstTime empty{1e-300, Reaching::below}; // nothing left above the plane
-        Real max_outlet_speed = 0;
+        RunningMaximum outlet_speed{0};
+        void save(std::vector<Real>& state) const {
+            below_half_percent.save(state);
+            empty.save(state);
+            outlet_speed.save(state);
+        }
+        void restore(MeasureStateReader& state) {
+            below_half_percent.restore(state);
+            empty.restore(state);
+            outlet_speed.restore(state);
+        }
     };
     auto history = std::make_shared<History>();
     FlowMeasurements<3> m;
@@ -87,13 +98,17 @@ void run(RunContext& context) {
         return std::vector<Real>{1 - fraction_above<3>(solver.fluid(), plane),
                                  mean_downward_speed(solver.fluid(), outlet_lo, outlet_hi)};
     };
-    m.after_step = [=](const FlowSolver<3>& solver) {
-        const Real above = fraction_above<3>(solver.fluid(), plane);
-        history->below_half_percent.observe(solver.time(), above);
-        history->empty.observe(solver.time(), above);
-        history->max_outlet_speed = std::max(
-            history->max_outlet_speed, mean_downward_speed(solver.fluid(), outlet_lo, outlet_hi));
-    };
+    add_step_observer<3>(
+        m,
+        [=](const FlowSolver<3>& solver) {
+            const Real above = fraction_above<3>(solver.fluid(), plane);
+            history->below_half_percent.observe(solver.time(), above);
+            history->empty.observe(solver.time(), above);
+            history->outlet_speed.observe(
+                mean_downward_speed(solver.fluid(), outlet_lo, outlet_hi));
+        },
+        [history](std::vector<Real>& state) { history->save(state); },
+        [history](MeasureStateReader& state) { history->restore(state); });
     const auto stop = watch_flow_stop<3>(m, c, scene);
     m.finish = [=](const FlowSolver<3>& solver, RunSummary& summary) {
         summary.indices["discharged_fraction"] = 1 - fraction_above<3>(solver.fluid(), plane);
@@ -104,7 +119,7 @@ void run(RunContext& context) {
         if (history->empty.reached()) {
             summary.indices["t_discharge_100_s"] = history->empty.time();
         }
-        summary.indices["max_outlet_speed_m_s"] = history->max_outlet_speed;
+        summary.indices["max_outlet_speed_m_s"] = history->outlet_speed.value();
         record_flow_stop(*stop, summary);
     };
     run_flow<3>(context, std::move(scene), s, m);

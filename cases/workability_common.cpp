@@ -44,13 +44,13 @@ std::shared_ptr<FlowStopDetector> watch_flow_stop(FlowMeasurements<D>& m, const 
                                                   const FlowScene<D>& scene) {
     auto detector =
         std::make_shared<FlowStopDetector>(read_flow_stop_criterion(c), release_time(scene.parts));
-    auto earlier = m.after_step;
-    m.after_step = [detector, earlier](const FlowSolver<D>& solver) {
-        if (earlier) {
-            earlier(solver);
-        }
-        detector->observe(solver.time(), largest_speed<D>(solver.fluid()));
-    };
+    add_step_observer<D>(
+        m,
+        [detector](const FlowSolver<D>& solver) {
+            detector->observe(solver.time(), largest_speed<D>(solver.fluid()));
+        },
+        [detector](std::vector<Real>& state) { detector->save(state); },
+        [detector](MeasureStateReader& state) { detector->restore(state); });
     m.stop_when = [detector](const FlowSolver<D>&) { return detector->stopped(); };
     return detector;
 }

@@ -33,8 +33,9 @@ FlowScene<D> workability_scene(const SceneGeometry<D>& geometry, const Config& c
 void require(bool condition, const std::string& message);
 
 // Watches for the flow to stop (measure/flow_stop.hpp) after every step and ends the run
-// when it has; keeps an after_step already set. Call after setting the case's own
-// after_step; record_flow_stop() in finish reports it.
+// when it has; the watch is added behind the observers already set (add_step_observer),
+// its state checkpointed with theirs. Call after adding the case's own observers;
+// record_flow_stop() in finish reports it.
 template <int D>
 std::shared_ptr<FlowStopDetector> watch_flow_stop(FlowMeasurements<D>& measurements,
                                                   const Config& config, const FlowScene<D>& scene);

@@ -1,7 +1,10 @@
 #pragma once
 // The first time a monitored quantity reaches a threshold (t500: the spread reaches 0.5 m;
 // the discharge time: the material left above the outlet falls below 0.5 % of the fill).
+#include <vector>
+
 #include "core/real.hpp"
+#include "measure/measure_state.hpp"
 
 namespace ecc {
 
@@ -21,6 +24,10 @@ public:
     }
     bool reached() const { return time_ >= 0; }
     Real time() const { return time_; } // -1 until reached()
+
+    // The crossing time (-1 while not reached) for a checkpoint (measure/measure_state.hpp).
+    void save(std::vector<Real>& state) const { state.push_back(time_); }
+    void restore(MeasureStateReader& state) { time_ = state.next(); }
 
 private:
     Real threshold_;

@@ -6,12 +6,14 @@
 // The stop time is the start of that quiet spell: the first time after which the largest
 // speed stayed below the threshold.
 #include <span>
+#include <vector>
 
 #include "boundary/motion.hpp"
 #include "config/config.hpp"
 #include "config/parameter_schema.hpp"
 #include "core/real.hpp"
 #include "io/run_summary.hpp"
+#include "measure/measure_state.hpp"
 #include "particles/particles.hpp"
 
 namespace ecc {
@@ -45,6 +47,18 @@ public:
     }
     bool stopped() const { return stop_time_ >= 0; }
     Real stop_time() const { return stop_time_; } // -1 until stopped()
+
+    // The start of the current quiet spell and the stop time (each -1 when there is none),
+    // for a checkpoint (measure/measure_state.hpp); the criterion comes from the
+    // configuration.
+    void save(std::vector<Real>& state) const {
+        state.push_back(quiet_since_);
+        state.push_back(stop_time_);
+    }
+    void restore(MeasureStateReader& state) {
+        quiet_since_ = state.next();
+        stop_time_ = state.next();
+    }
 
 private:
     FlowStopCriterion criterion_;

@@ -2,11 +2,12 @@
 // Running a flow case: the step loop with its outputs (snapshots, monitors, progress, the
 // summary) and the stop on instability. Cases supply the scene and what they measure.
 #include <functional>
-#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/case_registry.hpp"
+#include "measure/measure_state.hpp"
 #include "solver/flow_scene.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/solver_settings.hpp"
@@ -25,12 +26,51 @@ struct FlowMeasurements {
     std::function<void(const FlowSolver<D>&)> after_step;
     std::function<void(const FlowSolver<D>&, RunSummary&)> finish;
     std::function<bool(const FlowSolver<D>&)> stop_when;
-    // The state after_step accumulates, for checkpoints: save_state returns it, a restart
-    // hands it to restore_state (solver/run_checkpoint.hpp). A case with after_step must
-    // set both to be restartable.
-    std::function<std::vector<Real>()> save_state;
-    std::function<void(std::span<const Real>)> restore_state;
+    // The state after_step accumulates, for checkpoints (solver/run_checkpoint.hpp):
+    // save_state appends it, a restart hands it back to restore_state in the same order
+    // (measure/measure_state.hpp). A case with after_step must set both to be restartable.
+    std::function<void(std::vector<Real>&)> save_state;
+    std::function<void(MeasureStateReader&)> restore_state;
 };
+
+// Adds `observe` to be called after every step, behind any after_step already set, with
+// the hooks that save and restore the state it accumulates (appended behind the earlier
+// observers' state). An observer without restore hooks, earlier or now, leaves the whole
+// chain without them: a restart then refuses the case rather than lose its state.
+template <int D>
+void add_step_observer(FlowMeasurements<D>& m, std::function<void(const FlowSolver<D>&)> observe,
+                       std::function<void(std::vector<Real>&)> save,
+                       std::function<void(MeasureStateReader&)> restore) {
+    const bool restorable = (!m.after_step || m.restore_state) && save && restore;
+    if (m.after_step) {
+        m.after_step = [earlier = m.after_step,
+                        observe = std::move(observe)](const FlowSolver<D>& solver) {
+            earlier(solver);
+            observe(solver);
+        };
+    } else {
+        m.after_step = std::move(observe);
+    }
+    if (!restorable) {
+        m.save_state = nullptr;
+        m.restore_state = nullptr;
+        return;
+    }
+    if (m.save_state) {
+        m.save_state = [earlier = m.save_state, save = std::move(save)](std::vector<Real>& state) {
+            earlier(state);
+            save(state);
+        };
+        m.restore_state = [earlier = m.restore_state,
+                           restore = std::move(restore)](MeasureStateReader& state) {
+            earlier(state);
+            restore(state);
+        };
+    } else {
+        m.save_state = std::move(save);
+        m.restore_state = std::move(restore);
+    }
+}
 
 // Runs to settings.t_end. Writes snapshots/step_NNNNNN.vtu + snapshots.pvd every
 // output_interval of simulated time, monitors.csv (time_s, dt_s, step, kinetic_energy_J,

@@ -1,5 +1,7 @@
 #include "solver/run_checkpoint.hpp"
 
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -33,12 +35,11 @@ void write_run_checkpoint(const RunContext& context, const FlowSolver<D>& solver
     const std::span<const double> values = monitors.values();
     out.array(values);
     out.section("measurements");
-    AlignedVector<Real> state;
+    std::vector<Real> state;
     if (measurements.save_state) {
-        const std::vector<Real> saved = measurements.save_state();
-        state.assign(saved.begin(), saved.end());
+        measurements.save_state(state);
     }
-    out.array(state);
+    out.array(std::span<const Real>(state));
     write_checkpoint(context.out_dir / checkpoint_file_name, case_hash(context.config.to_toml()),
                      out);
 }
@@ -87,8 +88,16 @@ void read_run_checkpoint(RunContext& context, FlowSolver<D>& solver, RunProgress
     in.section("measurements");
     AlignedVector<Real> state;
     in.array(state);
+    MeasureStateReader reader(std::span<const Real>(state.data(), state.size()));
     if (measurements.restore_state) {
-        measurements.restore_state(std::span<const Real>(state.data(), state.size()));
+        try {
+            measurements.restore_state(reader);
+        } catch (const InputError& e) {
+            in.mismatch(fmt::format("{} (corrupted state)", e.what()));
+        }
+    }
+    if (!reader.finished()) {
+        in.mismatch("its measurement state is longer than this case's (corrupted state)");
     }
     in.finish();
 }

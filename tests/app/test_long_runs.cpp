@@ -4,37 +4,23 @@
 // with one line and exit 2; an unwritable output directory and a full disk (a file-size
 // limit: writes fail with EFBIG) stop the run with exit 4 and leave the previous files
 // intact.
-#include <chrono>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include <fcntl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/run_process_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::size_t lines_in(const fs::path& p) {
-    const std::string text = slurp(p);
-    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
+using namespace ecc::test;
 
 // A settling column at coarse dx: about a second of wall time, a monitor row every 0.05 s
 // of simulated time.
@@ -42,51 +28,6 @@ std::vector<std::string> short_run(const fs::path& out, int threads) {
     return {"--case", "hydrostatic-2d", "--set",     "dx=0.02",
             "--set",  "t_end=1.0",      "--set",     "output_interval=0.05",
             "--out",  out.string(),     "--threads", std::to_string(threads)};
-}
-
-struct Process {
-    pid_t pid;
-};
-
-// Starts ecc_engine with `arguments`, stderr into `err`; `file_size_limit` (bytes, 0:
-// none) is set with setrlimit(RLIMIT_FSIZE), SIGXFSZ ignored, as a full disk.
-Process start(const std::vector<std::string>& arguments, const fs::path& err,
-              rlim_t file_size_limit = 0) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        ::dup2(fd, 2);
-        const int null = ::open("/dev/null", O_WRONLY);
-        ::dup2(null, 1);
-        if (file_size_limit > 0) {
-            std::signal(SIGXFSZ, SIG_IGN);
-            const rlimit limit{file_size_limit, file_size_limit};
-            ::setrlimit(RLIMIT_FSIZE, &limit);
-        }
-        std::vector<char*> argv{const_cast<char*>(ECC_ENGINE_EXE)};
-        for (const auto& a : arguments) {
-            argv.push_back(const_cast<char*>(a.c_str()));
-        }
-        argv.push_back(nullptr);
-        ::execv(ECC_ENGINE_EXE, argv.data());
-        ::_exit(127);
-    }
-    return {pid};
-}
-
-int wait_for(const Process& p) {
-    int raw = 0;
-    ::waitpid(p.pid, &raw, 0);
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
-int run(const std::vector<std::string>& arguments, const fs::path& err,
-        rlim_t file_size_limit = 0) {
-    return wait_for(start(arguments, err, file_size_limit));
-}
-
-std::size_t line_count(const std::string& text) {
-    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
 class LongRunTest : public ::testing::Test {
@@ -111,57 +52,26 @@ protected:
     // Starts the run into `name` and sends SIGINT once it has written four monitor rows.
     int interrupted(const std::string& name, int threads) {
         const fs::path out = dir_ / name;
-        const Process p = start(short_run(out, threads), dir_ / (name + ".err"));
-        const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-        while (lines_in(out / "monitors.csv") < 5 && std::chrono::steady_clock::now() < give_up) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        }
-        ::kill(p.pid, SIGINT);
-        return wait_for(p);
-    }
-
-    // The two run directories end with the same snapshots, index, monitors and indices.
-    static void expect_same_result(const fs::path& a, const fs::path& b) {
-        std::size_t snapshots = 0;
-        for (const auto& entry : fs::directory_iterator(a / "snapshots")) {
-            const fs::path name = entry.path().filename();
-            ++snapshots;
-            EXPECT_EQ(slurp(entry.path()), slurp(b / "snapshots" / name)) << name;
-        }
-        EXPECT_GT(snapshots, 10u);
-        EXPECT_EQ(slurp(a / "snapshots.pvd"), slurp(b / "snapshots.pvd"));
-        EXPECT_EQ(slurp(a / "monitors.csv"), slurp(b / "monitors.csv"));
-        const auto sa = nlohmann::json::parse(slurp(a / "summary.json"));
-        const auto sb = nlohmann::json::parse(slurp(b / "summary.json"));
-        EXPECT_EQ(sb["status"], "ok");
-        EXPECT_EQ(sa["steps"], sb["steps"]);
-        EXPECT_EQ(sa["simulated_time_s"], sb["simulated_time_s"]); // exact: same doubles
-        EXPECT_EQ(sa["indices"], sb["indices"]);
+        return run_interrupted(short_run(out, threads), out, dir_ / (name + ".err"), 4);
     }
 
     void interrupt_and_restart(int threads) {
         const fs::path a = reference("a", threads);
         const fs::path b = dir_ / "b";
         ASSERT_EQ(interrupted("b", threads), 130) << slurp(dir_ / "b.err");
-        const auto summary = nlohmann::json::parse(slurp(b / "summary.json"));
+        const auto summary = summary_of(b);
         EXPECT_EQ(summary["status"], "interrupted");
-        const auto steps_a = nlohmann::json::parse(slurp(a / "summary.json"))["steps"];
+        const auto steps_a = summary_of(a)["steps"];
         ASSERT_LT(summary["steps"], steps_a) << "the run ended before the signal";
         EXPECT_TRUE(fs::exists(b / "checkpoint.bin"));
         EXPECT_TRUE(fs::exists(b / "snapshots" /
-                               fmt_step("interrupted_step_", summary["steps"].get<int>())));
+                               step_file("interrupted_step_", summary["steps"].get<int>())));
         ASSERT_EQ(run({"--restart", b.string(), "--threads", std::to_string(threads)},
                       dir_ / "restart.err"),
                   0)
             << slurp(dir_ / "restart.err");
-        fs::remove(b / "snapshots" / fmt_step("interrupted_step_", summary["steps"].get<int>()));
-        expect_same_result(a, b);
-    }
-
-    static std::string fmt_step(const std::string& prefix, int step) {
-        char name[64];
-        std::snprintf(name, sizeof name, "%s%06d.vtu", prefix.c_str(), step);
-        return name;
+        fs::remove(b / "snapshots" / step_file("interrupted_step_", summary["steps"].get<int>()));
+        expect_same_result(a, b, 11);
     }
 
     // `--restart dir` fails with exit 2 and one line holding `fragment`.
