@@ -27,16 +27,16 @@
 // as long as the largest displacement since the build is below skin / 2.
 //
 // Default skin: 0.02 * support (default_skin_fraction; the case key neighbour_skin
-// overrides it). The skin is paid in every pair loop, which visits all candidates of the
-// 3^Dim cells: (1 + skin / support)^Dim of them (+6 % in 3D at 0.02, +33 % at 0.1). It
-// buys fewer re-sorts, and those are cheap: bench_neighbours measures a 1e6-particle
-// re-sort at ~15-50 ms on 2 threads, a few percent of one scalar pass over the
-// candidates (~0.4-0.6 s), and a step makes four such passes. How long a skin lasts: with
-// the acoustic limit (dt = 0.2 h / c, flow speed below c / 10) a particle moves at most
-// 0.02 h a step, so a 0.04 h skin (0.02 h of allowed displacement) lasts at least about
-// one step at the fastest flow and thousands under the explicit viscous limit or near
-// flow stop. Loops that reuse compact neighbour lists (which must be rebuilt with the
-// sort) shift the balance towards a thicker skin (~0.05 * support).
+// overrides it). The solver's pair loops walk neighbour lists of the pairs within
+// support + skin (neighbour_list.hpp), built with every grid build, so the skin is paid
+// (1 + skin / support)^Dim in every pass (+6 % in 3D at 0.02, +33 % at 0.1). It buys
+// fewer re-sorts and list builds, and those are cheap: bench_neighbours measures a
+// 1e6-particle re-sort at ~15-50 ms on 2 threads, and a list build is two distance-only
+// walks over the cells' candidates, while a step makes four full passes. How long a skin
+// lasts: with the acoustic limit (dt = 0.2 h / c, flow speed below c / 10) a particle
+// moves at most 0.02 h a step, so a 0.04 h skin (0.02 h of allowed displacement) lasts
+// at least about one step at the fastest flow and thousands under the explicit viscous
+// limit or near flow stop.
 //
 // Periodic axes. An axis may be periodic with period upper - lower (Poiseuille and Couette
 // channels): it gets floor(period / (support + skin)) cells (at least 3, so that no cell

@@ -9,19 +9,20 @@
 namespace ecc {
 
 template <int D, class Kernel>
-void shepard_density_filter(Particles& p, const CellGrid<D>& grid, const Kernel& w,
+void shepard_density_filter(Particles& p, const CellGrid<D>& grid,
+                            const NeighbourList<D>& neighbours, const Kernel& w,
                             AlignedVector<Real>& filtered) {
     using pair_loop::load;
     using pair_loop::total;
     filtered.resize(p.size());
-    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t) {
         std::array<Real, D> xa;
         for (int d = 0; d < D; ++d) {
             xa[d] = p.x[d][a];
         }
         pair_loop::Batch mass_batch(Real(0)), volume_batch(Real(0));
         Real mass_scalar = 0, volume_scalar = 0;
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
+        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
             using T = decltype(t);
             T r2(0);
             for (int d = 0; d < D; ++d) {

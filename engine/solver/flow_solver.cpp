@@ -132,13 +132,14 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                         ScopedPhase timed(phase_times_, Phase::gradient_pass);
                         std::visit(
                             [&](const auto& law) {
-                                gradient_pass<D, Kernel, C>(scene_.fluid, fields_, grid_, w, law);
+                                gradient_pass<D, Kernel, C>(scene_.fluid, fields_, grid_,
+                                                            neighbours_, w, law);
                             },
                             rheology_);
                     }
                     ScopedPhase timed(phase_times_, Phase::force_pass);
-                    force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, scene_.walls,
-                                                wall_grid_, w, models_, pair_rate_);
+                    force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, neighbours_,
+                                                scene_.walls, wall_grid_, w, models_, pair_rate_);
                 };
             };
             auto bind_viscous = [&]<KernelCorrection C>() {
@@ -162,8 +163,8 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                 break;
             }
             assemble_viscous_ = [this, w](Real interval) {
-                viscous_system_.assemble(scene_.fluid, fields_.mu_eff, grid_, scene_.walls,
-                                         wall_grid_, w, wall_friction_, interval);
+                viscous_system_.assemble(scene_.fluid, fields_.mu_eff, grid_, neighbours_,
+                                         scene_.walls, wall_grid_, w, wall_friction_, interval);
             };
         },
         kernel_);
@@ -175,6 +176,12 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
     wrap_into_period<D>(scene_.fluid.x, nullptr, scene_.lower, scene_.upper, scene_.periodic);
     grid_.build(scene_.fluid);
     wall_grid_.build(scene_.walls);
+    build_neighbour_lists();
+}
+
+template <int D>
+void FlowSolver<D>::build_neighbour_lists() {
+    neighbours_.build(grid_, grid_, grid_.support() + grid_.skin());
 }
 
 template <int D>
@@ -198,6 +205,7 @@ void FlowSolver<D>::rebuild_neighbours_if_needed() {
         wrap_into_period<D>(scene_.fluid.x, &fields_.x_start, scene_.lower, scene_.upper,
                             scene_.periodic);
         grid_.build(scene_.fluid);
+        build_neighbour_lists();
         ++rebuilds_;
     }
     if (wall_grid_.needs_rebuild(scene_.walls)) {
@@ -396,7 +404,9 @@ void FlowSolver<D>::step() {
         steps_ % static_cast<std::uint64_t>(settings_.density_filter_interval) == 0) {
         rebuild_neighbours_if_needed();
         ScopedPhase timed(phase_times_, Phase::integration);
-        std::visit([&](const auto& w) { shepard_density_filter(p, grid_, w, scratch_); }, kernel_);
+        std::visit(
+            [&](const auto& w) { shepard_density_filter(p, grid_, neighbours_, w, scratch_); },
+            kernel_);
     }
     ScopedPhase timed(phase_times_, Phase::integration);
     update_pressure();

@@ -16,6 +16,7 @@
 
 #include "core/phase_times.hpp"
 #include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "solver/conjugate_gradient.hpp"
 #include "solver/flow_scene.hpp"
 #include "solver/fluid_fields.hpp"
@@ -74,6 +75,8 @@ public:
     // The grids the fluid and boundary particles are sorted into.
     const CellGrid<D>& fluid_grid() const { return grid_; }
     const CellGrid<D>& wall_grid() const { return wall_grid_; }
+    // The fluid's neighbour list (pairs within support + skin at the last build).
+    const NeighbourList<D>& fluid_neighbours() const { return neighbours_; }
 
     // The first problem in the current state, if any (stability_check.hpp); with the
     // implicit viscous step also cg_max_failures solves that did not converge.
@@ -89,6 +92,7 @@ public:
 private:
     using KernelVariant = std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>;
     void rebuild_neighbours_if_needed();
+    void build_neighbour_lists(); // from the grids' last builds
     void move_walls_to_time(Real t);
     TimeStep evaluation_time_step() const;
     void update_pressure();
@@ -106,6 +110,7 @@ private:
     WallForceModel<D> wall_friction_; // the implicit step's (force_pass's has nu_w = 0 then)
     CellGrid<D> grid_;
     CellGrid<D> wall_grid_;
+    NeighbourList<D> neighbours_;  // fluid-fluid pairs within support + skin
     std::function<void()> passes_; // the instantiation for the run's kernel and correction
     std::function<void(Real)> assemble_viscous_; // viscous_system_ for an interval
     ViscousSystem<D> viscous_system_;

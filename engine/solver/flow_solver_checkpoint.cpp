@@ -144,6 +144,7 @@ void FlowSolver<D>::restore_state(CheckpointReader& in) {
     in.section("grids");
     restore_grid(in, grid_, scene_.fluid);
     restore_grid(in, wall_grid_, scene_.walls);
+    build_neighbour_lists();
 }
 
 template void FlowSolver<2>::save_state(CheckpointWriter&) const;

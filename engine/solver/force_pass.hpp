@@ -72,8 +72,9 @@ struct ForceSums {
 
 template <int D, class Kernel, KernelCorrection Correction, ViscousTerm Viscous>
 void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
-                const BoundaryParticles& walls, const CellGrid<D>& wall_grid, const Kernel& w,
-                const ForceModels<D>& m, AlignedVector<Real>& pair_rate) {
+                const NeighbourList<D>& neighbours, const BoundaryParticles& walls,
+                const CellGrid<D>& wall_grid, const Kernel& w, const ForceModels<D>& m,
+                AlignedVector<Real>& pair_rate) {
     using pair_loop::Batch;
     using pair_loop::load;
     using pair_loop::total;
@@ -99,7 +100,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
 
         detail::ForceSums<D, Batch> batch_sums;
         detail::ForceSums<D, Real> scalar_sums;
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
+        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
             using T = decltype(t);
             auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
             std::array<T, D> r, dv;

@@ -69,12 +69,12 @@ Eigen::Matrix<Real, D, D> correction_matrix(KernelCorrection c, Real shepard,
 } // namespace detail
 
 template <int D, class Kernel, KernelCorrection Correction, class Law>
-void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid, const Kernel& w,
-                   const Law& law) {
+void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
+                   const NeighbourList<D>& neighbours, const Kernel& w, const Law& law) {
     using pair_loop::load;
     using pair_loop::total;
     constexpr bool with_moment = Correction == KernelCorrection::gradient;
-    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t) {
         std::array<Real, D> xa, va;
         for (int d = 0; d < D; ++d) {
             xa[d] = p.x[d][a];
@@ -82,7 +82,7 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid, con
         }
         detail::GradientSums<D, pair_loop::Batch> batch_sums;
         detail::GradientSums<D, Real> scalar_sums;
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
+        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
             using T = decltype(t);
             auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
             std::array<T, D> r;

@@ -45,8 +45,9 @@ public:
     // be current (the state of the last evaluation).
     template <class Kernel>
     void assemble(const Particles& p, const AlignedVector<Real>& mu_eff, const CellGrid<D>& grid,
-                  const BoundaryParticles& walls, const CellGrid<D>& wall_grid, const Kernel& w,
-                  const WallForceModel<D>& friction, Real tau);
+                  const NeighbourList<D>& neighbours, const BoundaryParticles& walls,
+                  const CellGrid<D>& wall_grid, const Kernel& w, const WallForceModel<D>& friction,
+                  Real tau);
 
     std::size_t size() const { return diagonal_.size(); }
     // y_d = (A x_d)_a.
@@ -82,9 +83,9 @@ namespace detail {
 
 // r_ab^2 for the candidates b (a batch, or one) of a at xa, across `shift`, and whether each
 // is a stored pair: strictly inside the support and not at a's own position.
-template <int D, class T>
-T squared_distance(const Particles& p, const std::array<Real, D>& xa,
-                   const std::array<Real, D>& shift, ParticleIndex b) {
+template <int D, class T, class Shift, class Neighbour>
+T squared_distance(const Particles& p, const std::array<Real, D>& xa, const Shift& shift,
+                   const Neighbour& b) {
     using pair_loop::load;
     T r2(0);
     for (int d = 0; d < D; ++d) {
@@ -103,9 +104,9 @@ auto is_stored_pair(const T& r2, Real support2) {
 template <int D>
 template <class Kernel>
 void ViscousSystem<D>::assemble(const Particles& p, const AlignedVector<Real>& mu_eff,
-                                const CellGrid<D>& grid, const BoundaryParticles& walls,
-                                const CellGrid<D>& wall_grid, const Kernel& w,
-                                const WallForceModel<D>& friction, Real tau) {
+                                const CellGrid<D>& grid, const NeighbourList<D>& neighbours,
+                                const BoundaryParticles& walls, const CellGrid<D>& wall_grid,
+                                const Kernel& w, const WallForceModel<D>& friction, Real tau) {
     using pair_loop::Batch;
     using pair_loop::load;
     const std::size_t n = p.size();
@@ -121,11 +122,11 @@ void ViscousSystem<D>::assemble(const Particles& p, const AlignedVector<Real>& m
 
     // Row lengths (branch-free lane counts), then their offsets.
     row_start_.assign(n + 1, 0);
-    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t) {
         const std::array<Real, D> xa = position(a);
         Batch batch_count(Real(0));
         std::size_t count = 0;
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
+        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
             using T = decltype(t);
             const T r2 = detail::squared_distance<D, T>(p, xa, shift, b);
             if constexpr (std::is_same_v<T, Real>) {
@@ -165,7 +166,7 @@ void ViscousSystem<D>::assemble(const Particles& p, const AlignedVector<Real>& m
             weight_sum += stored ? weight : Real(0);
             j += stored ? 1 : 0;
         };
-        pair_loop::for_each_candidate(grid, cell, [&](auto t, ParticleIndex b, const auto& shift) {
+        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
             using T = decltype(t);
             const T r2 = detail::squared_distance<D, T>(p, xa, shift, b);
             const auto stored = detail::is_stored_pair(r2, support2);
@@ -187,8 +188,7 @@ void ViscousSystem<D>::assemble(const Particles& p, const AlignedVector<Real>& m
                 r2.store_aligned(r2_lanes);
                 weight.store_aligned(weight_lanes);
                 for (std::size_t l = 0; l < simd::lanes; ++l) {
-                    keep(detail::is_stored_pair(r2_lanes[l], support2),
-                         static_cast<ParticleIndex>(b + l), weight_lanes[l]);
+                    keep(detail::is_stored_pair(r2_lanes[l], support2), b[l], weight_lanes[l]);
                 }
             }
         });

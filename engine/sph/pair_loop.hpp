@@ -1,8 +1,10 @@
 #pragma once
-// The shape every pair loop shares: gather form over the neighbour ranges of a cell grid,
-// xsimd batches over consecutive neighbours and a scalar remainder, both running one body
-// template. A pass writes only its own particle a, so results do not depend on the number
-// of threads; blocks of consecutive (Morton-ordered) cells run under TBB.
+// The shape every pair loop shares: gather form, xsimd batches over neighbours and a
+// scalar remainder, both running one body template. The solver's passes walk compact
+// neighbour lists (for_each_neighbour: batches gathered by index); whole-grid sums walk
+// the candidate ranges of the cells (for_each_candidate: batches of consecutive
+// particles). A pass writes only its own particle a, so results do not depend on the
+// number of threads; blocks of consecutive (Morton-ordered) cells run under TBB.
 //
 // Candidates beyond the support need no mask: the kernel and its gradient factor are
 // exactly 0 there, and every pair term is a product with one of them.
@@ -16,6 +18,7 @@
 #include "core/real.hpp"
 #include "core/simd.hpp"
 #include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 
 namespace ecc::pair_loop {
 
@@ -32,6 +35,22 @@ T load(const Real* field, ParticleIndex b) {
 }
 template <class T>
 T load(const AlignedVector<Real>& field, ParticleIndex b) {
+    return load<T>(field.data(), b);
+}
+
+// A batch of neighbours taken from a neighbour list: their indices, for gathers.
+struct Gathered {
+    ParticleIndex operator[](std::size_t lane) const { return first[lane]; }
+    const ParticleIndex* first;
+};
+
+template <class T>
+T load(const Real* field, const Gathered& b) {
+    static_assert(std::is_same_v<T, Batch>);
+    return simd::gather(field, b.first);
+}
+template <class T>
+T load(const AlignedVector<Real>& field, const Gathered& b) {
     return load<T>(field.data(), b);
 }
 
@@ -83,6 +102,42 @@ void for_each_candidate(const CellGrid<D>& grid, std::size_t cell, Body&& body) 
                 body(Real{}, b, shift);
             }
         });
+}
+
+// Runs body(T{}, b, shift) for every neighbour b of particle a in `list`: T = Batch with
+// b a Gathered batch for full batches, T = Real with b an index for the rest. shift is
+// the periodic shift (per lane for a batch), zero without periodic axes.
+template <int D, class Body>
+void for_each_neighbour(const NeighbourList<D>& list, ParticleIndex a, Body&& body) {
+    constexpr std::size_t lanes = simd::lanes;
+    const std::size_t begin = list.start(a);
+    const std::size_t end = list.start(a + 1);
+    const ParticleIndex* index = list.indices();
+    std::size_t k = begin;
+    if (!list.has_shifts()) {
+        const std::array<Real, D> zero{};
+        for (; k + lanes <= end; k += lanes) {
+            body(Batch{}, Gathered{index + k}, zero);
+        }
+        for (; k != end; ++k) {
+            body(Real{}, index[k], zero);
+        }
+        return;
+    }
+    for (; k + lanes <= end; k += lanes) {
+        std::array<Batch, D> shift;
+        for (int d = 0; d < D; ++d) {
+            shift[d] = Batch::load_unaligned(list.shifts(d) + k);
+        }
+        body(Batch{}, Gathered{index + k}, shift);
+    }
+    for (; k != end; ++k) {
+        std::array<Real, D> shift;
+        for (int d = 0; d < D; ++d) {
+            shift[d] = list.shifts(d)[k];
+        }
+        body(Real{}, index[k], shift);
+    }
 }
 
 // Runs per_particle(a, cell) for every particle, in parallel blocks of cells.

@@ -109,8 +109,9 @@ void expect_symmetric_positive_definite(FlowScene<2> scene, const SolverSettings
               100 * *std::min_element(mu.begin(), mu.end())); // a real spread of mu_eff
     ViscousSystem<2> system;
     const Real tau = 1e-3;
-    system.assemble(solver.fluid(), mu, solver.fluid_grid(), solver.scene().walls,
-                    solver.wall_grid(), CubicSplineKernel<2>(s.h), friction_model(s), tau);
+    system.assemble(solver.fluid(), mu, solver.fluid_grid(), solver.fluid_neighbours(),
+                    solver.scene().walls, solver.wall_grid(), CubicSplineKernel<2>(s.h),
+                    friction_model(s), tau);
     ASSERT_GT(system.entries(), 10 * system.size());
     const Particles& p = solver.fluid();
     for (std::size_t a = 0; a < p.size(); ++a) {
@@ -163,9 +164,10 @@ TEST(ViscousSystem, MatchesTheExplicitPairFormAndWallFriction) {
 
     ViscousSystem<2> system;
     const Real tau = 1e-4;
-    system.assemble(p, without.fields().mu_eff, without.fluid_grid(), without.scene().walls,
-                    without.wall_grid(), CubicSplineKernel<2>(implicit_settings.h),
-                    friction_model(implicit_settings), tau);
+    system.assemble(p, without.fields().mu_eff, without.fluid_grid(), without.fluid_neighbours(),
+                    without.scene().walls, without.wall_grid(),
+                    CubicSplineKernel<2>(implicit_settings.h), friction_model(implicit_settings),
+                    tau);
     const Vectors v = {p.v[0], p.v[1]};
     const Vectors av = product(system, v);
     Real scale = 0, wall_rhs = 0;
