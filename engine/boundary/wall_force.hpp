@@ -226,14 +226,36 @@ public:
         return acceleration(kernel, a, load_wall_point<D, Real>(walls, k));
     }
 
+    // A batch none of whose boundary particles can reach a (most candidates of the cells)
+    // skips the arithmetic: its contribution is exactly zero.
     template <class Kernel>
     std::array<simd::RealBatch, D>
     acceleration_batch(const Kernel& kernel, const WallForceTarget<D>& a,
                        const BoundaryParticles& walls, std::size_t first) const {
-        return acceleration(kernel, a, load_wall_point<D, simd::RealBatch>(walls, first));
+        using T = simd::RealBatch;
+        const auto k = load_wall_point<D, T>(walls, first);
+        if (!xsimd::any(may_reach(a, k))) {
+            std::array<T, D> zero;
+            zero.fill(T(0));
+            return zero;
+        }
+        return acceleration(kernel, a, k);
     }
 
 private:
+    // False only where k's force on a is zero: the repulsion needs psi < 2h and every
+    // |xi_j| below its spacing, the friction r < 2h, so r^2 < (2h)^2 + the sum of the
+    // squared spacings bounds both.
+    template <class T>
+    auto may_reach(const WallForceTarget<D>& a, const WallPoint<D, T>& k) const {
+        const auto r = relative(a.position, k.position);
+        T reach2 = T(4 * parameters_.smoothing_length * parameters_.smoothing_length);
+        for (const T& s : k.spacing) {
+            reach2 = reach2 + s * s;
+        }
+        return dot(r, r) < reach2;
+    }
+
     template <class T>
     static std::array<T, D> relative(const std::array<Real, D>& of_a,
                                      const std::array<T, D>& of_k) {

@@ -133,12 +133,12 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                         std::visit(
                             [&](const auto& law) {
                                 gradient_pass<D, Kernel, C>(scene_.fluid, fields_, grid_,
-                                                            neighbours_, w, law);
+                                                            neighbours_, packed_, w, law);
                             },
                             rheology_);
                     }
                     ScopedPhase timed(phase_times_, Phase::force_pass);
-                    force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, neighbours_,
+                    force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, neighbours_, packed_,
                                                 scene_.walls, wall_grid_, w, models_, pair_rate_);
                 };
             };
@@ -217,6 +217,7 @@ template <int D>
 void FlowSolver<D>::evaluate() {
     rebuild_neighbours_if_needed();
     pair_rate_.resize(scene_.fluid.size());
+    packed_.pack(scene_.fluid);
     passes_();
     if (scene_.fibres && !scene_.fluid.links.empty()) {
         ScopedPhase timed(phase_times_, Phase::link_forces);

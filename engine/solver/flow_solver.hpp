@@ -110,8 +110,9 @@ private:
     WallForceModel<D> wall_friction_; // the implicit step's (force_pass's has nu_w = 0 then)
     CellGrid<D> grid_;
     CellGrid<D> wall_grid_;
-    NeighbourList<D> neighbours_;  // fluid-fluid pairs within support + skin
-    std::function<void()> passes_; // the instantiation for the run's kernel and correction
+    NeighbourList<D> neighbours_;           // fluid-fluid pairs within support + skin
+    pair_loop::PackedNeighbours<D> packed_; // the passes' neighbour fields, per evaluation
+    std::function<void()> passes_;          // the instantiation for the run's kernel and correction
     std::function<void(Real)> assemble_viscous_; // viscous_system_ for an interval
     ViscousSystem<D> viscous_system_;
     ConjugateGradient<D> conjugate_gradient_;

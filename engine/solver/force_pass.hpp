@@ -72,9 +72,9 @@ struct ForceSums {
 
 template <int D, class Kernel, KernelCorrection Correction, ViscousTerm Viscous>
 void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
-                const NeighbourList<D>& neighbours, const BoundaryParticles& walls,
-                const CellGrid<D>& wall_grid, const Kernel& w, const ForceModels<D>& m,
-                AlignedVector<Real>& pair_rate) {
+                const NeighbourList<D>& neighbours, const pair_loop::PackedNeighbours<D>& packed,
+                const BoundaryParticles& walls, const CellGrid<D>& wall_grid, const Kernel& w,
+                const ForceModels<D>& m, AlignedVector<Real>& pair_rate) {
     using pair_loop::Batch;
     using pair_loop::load;
     using pair_loop::total;
@@ -105,17 +105,18 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
             std::array<T, D> r, dv;
             T r2(0), v_dot_r(0);
+            const auto nb = pair_loop::load_fields<T>(packed, b);
             for (int d = 0; d < D; ++d) {
-                r[d] = T(xa[d] - shift[d]) - load<T>(p.x[d], b);
-                dv[d] = load<T>(p.v[d], b) - T(va[d]);
+                r[d] = T(xa[d] - shift[d]) - nb.x[d];
+                dv[d] = nb.v[d] - T(va[d]);
                 r2 = r2 + r[d] * r[d];
                 v_dot_r = v_dot_r - dv[d] * r[d]; // v_ab . r_ab, v_ab = v_a - v_b
             }
             const T distance = xsimd::sqrt(r2);
             const T kernel = w.value(distance);
             const T factor = w.gradient_factor(distance);
-            const T mass = load<T>(p.mass, b);
-            const T rho_b = load<T>(p.rho, b);
+            const T mass = nb.mass;
+            const T rho_b = nb.rho;
             const T p_b = load<T>(p.p, b);
             const T inv_rho2_b = T(1) / (rho_b * rho_b);
 

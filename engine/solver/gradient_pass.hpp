@@ -70,7 +70,8 @@ Eigen::Matrix<Real, D, D> correction_matrix(KernelCorrection c, Real shepard,
 
 template <int D, class Kernel, KernelCorrection Correction, class Law>
 void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
-                   const NeighbourList<D>& neighbours, const Kernel& w, const Law& law) {
+                   const NeighbourList<D>& neighbours, const pair_loop::PackedNeighbours<D>& packed,
+                   const Kernel& w, const Law& law) {
     using pair_loop::load;
     using pair_loop::total;
     constexpr bool with_moment = Correction == KernelCorrection::gradient;
@@ -87,13 +88,14 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
             std::array<T, D> r;
             T r2(0);
+            const auto nb = pair_loop::load_fields<T>(packed, b);
             for (int d = 0; d < D; ++d) {
-                r[d] = T(xa[d] - shift[d]) - load<T>(p.x[d], b);
+                r[d] = T(xa[d] - shift[d]) - nb.x[d];
                 r2 = r2 + r[d] * r[d];
             }
             const T distance = xsimd::sqrt(r2);
-            const T mass = load<T>(p.mass, b);
-            const T volume = mass / load<T>(p.rho, b);
+            const T mass = nb.mass;
+            const T volume = mass / nb.rho;
             s.shepard = s.shepard + volume * w.value(distance);
             const T factor = w.gradient_factor(distance);
             std::array<T, D> g; // grad_a W_ab = F (r_a - r_b)
@@ -101,7 +103,7 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 g[d] = factor * r[d];
             }
             for (int i = 0; i < D; ++i) {
-                const T dv = load<T>(p.v[i], b) - T(va[i]);
+                const T dv = nb.v[i] - T(va[i]);
                 for (int j = 0; j < D; ++j) {
                     s.velocity[i][j] = s.velocity[i][j] + volume * dv * g[j];
                     s.mass[i][j] = s.mass[i][j] + mass * dv * g[j];

@@ -19,6 +19,7 @@
 #include "core/simd.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "neighbours/neighbour_list.hpp"
+#include "particles/particles.hpp"
 
 namespace ecc::pair_loop {
 
@@ -52,6 +53,80 @@ T load(const Real* field, const Gathered& b) {
 template <class T>
 T load(const AlignedVector<Real>& field, const Gathered& b) {
     return load<T>(field.data(), b);
+}
+
+// The neighbour side of a pass in one cache line per particle: position (D), velocity
+// (D), density, mass, then padding. Packed once per evaluation (positions, velocities and
+// densities are fixed within one), it turns the eight gathers of a batch into eight
+// loads and a register transpose (simd::load_transposed).
+template <int D>
+class PackedNeighbours {
+public:
+    static constexpr int width = 8;
+    static constexpr int rho_column = 2 * D;
+    static constexpr int mass_column = 2 * D + 1;
+    static_assert(mass_column < width);
+
+    void pack(const Particles& p) {
+        rows_.resize(width * p.size());
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, p.size(), 4096),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                              for (std::size_t a = r.begin(); a != r.end(); ++a) {
+                                  Real* row = rows_.data() + width * a;
+                                  for (int d = 0; d < D; ++d) {
+                                      row[d] = p.x[d][a];
+                                      row[D + d] = p.v[d][a];
+                                  }
+                                  row[rho_column] = p.rho[a];
+                                  row[mass_column] = p.mass[a];
+                                  for (int k = mass_column + 1; k < width; ++k) {
+                                      row[k] = 0;
+                                  }
+                              }
+                          });
+    }
+    const Real* row(ParticleIndex b) const { return rows_.data() + width * std::size_t{b}; }
+    const Real* rows() const { return rows_.data(); }
+
+private:
+    AlignedVector<Real> rows_;
+};
+
+// A neighbour's packed fields, for a scalar or a batch of neighbours.
+template <int D, class T>
+struct NeighbourFields {
+    std::array<T, D> x, v;
+    T rho, mass;
+};
+
+template <class T, int D>
+[[gnu::always_inline]] inline NeighbourFields<D, T> load_fields(const PackedNeighbours<D>& packed,
+                                                                ParticleIndex b) {
+    static_assert(std::is_same_v<T, Real>);
+    const Real* row = packed.row(b);
+    NeighbourFields<D, T> out;
+    for (int d = 0; d < D; ++d) {
+        out.x[d] = row[d];
+        out.v[d] = row[D + d];
+    }
+    out.rho = row[PackedNeighbours<D>::rho_column];
+    out.mass = row[PackedNeighbours<D>::mass_column];
+    return out;
+}
+template <class T, int D>
+[[gnu::always_inline]] inline NeighbourFields<D, T> load_fields(const PackedNeighbours<D>& packed,
+                                                                const Gathered& b) {
+    static_assert(std::is_same_v<T, Batch>);
+    Batch columns[PackedNeighbours<D>::width];
+    simd::load_transposed(packed.rows(), b.first, columns);
+    NeighbourFields<D, T> out;
+    for (int d = 0; d < D; ++d) {
+        out.x[d] = columns[d];
+        out.v[d] = columns[D + d];
+    }
+    out.rho = columns[PackedNeighbours<D>::rho_column];
+    out.mass = columns[PackedNeighbours<D>::mass_column];
+    return out;
 }
 
 // Sum of a scalar or of a batch's lanes.
