@@ -46,8 +46,12 @@ target_compile_options(ecc_options INTERFACE -Wall -Wextra -Wpedantic)
 if(ECC_NATIVE)
     target_compile_options(ecc_options INTERFACE -march=native)
 endif()
+# -fno-sanitize-address-use-after-scope: poisoning every xsimd temporary as its scope opens
+# and closes made the pair loops 10-15 times slower still (the short solver runs took
+# minutes); heap, global and stack-buffer overflows are still caught.
 if(ECC_SANITIZE)
     target_compile_options(ecc_options INTERFACE -fsanitize=address,undefined
+                                                 -fno-sanitize-address-use-after-scope
                                                  -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(ecc_options INTERFACE -fsanitize=address,undefined)
 endif()

@@ -1,11 +1,63 @@
 include(GoogleTest)
 
 # One GoogleTest executable per folder: tests/<area>/*.cpp -> test_<area>.
-# Labels: tests/validation/ holds long runs, label "validation", outside the default set
-# (run them with `ctest --preset validation`); tests/verification/ holds solver runs of a
-# few seconds, label "verification": in the default set, left out by the sanitizer preset
-# (they take minutes under ASan and add no coverage the short solver tests lack); the rest
-# is "unit".
+# Labels: every test carries its folder's name (`solver`, `neighbours`, ...: the CI
+# sanitizer job picks its subsets by it) and its kind: tests/validation/ holds long runs,
+# label "validation", outside the default set (run them with `ctest --preset validation`);
+# tests/verification/ holds solver runs of a few seconds, label "verification": in the
+# default set, left out by the sanitizer presets (they take minutes under ASan and add no
+# coverage the short solver tests lack); the rest is "unit".
+#
+# Label "slow_under_sanitizers": tests of the default set that take minutes under ASan
+# (10-30 times their Release time) and exercise no code the remaining tests leave out. In
+# the default Release set; the asan and tsan presets leave them out. Listed per folder
+# (ecc_slow_under_sanitizers_<area>) by their full GoogleTest names.
+#
+# The coarse end-to-end case runs: about a second each in Release, 100-220 s each under
+# ASan (measured with its use-after-scope checks, since turned off). slump-mini-2d stays
+# (the whole run loop with its monitors and summary), as do CaseRunStop (37 s) and the
+# case scenes.
+set(ecc_slow_under_sanitizers_cases
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/slump_2d
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/slump_mini
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/slump
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/vfunnel
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/ubox
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/ubox_nobars
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/beam
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/beam_t30
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/beam_t50
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/beam_t100
+    WorkabilityCases/CaseRunTest.RunsEndToEnd/slab_2d)
+
+# gtest_discover_tests takes one value per property (a list of labels would be split into
+# separate arguments), so the labels are set by a second ctest script, read after the one
+# that adds the discovered tests and lists them in test_<area>_TESTS. A test's name there
+# may end in its parameter ("<name>  # GetParam() = ..."): the slow tests match by prefix.
+function(ecc_label_tests target labels slow_tests)
+    set(_script [=[
+if(DEFINED @target@_TESTS)
+  set_tests_properties(${@target@_TESTS} PROPERTIES LABELS "@labels@")
+]=])
+    if(slow_tests)
+        list(TRANSFORM slow_tests REPLACE "\\." "\\\\\\\\.")
+        list(JOIN slow_tests "|" _alternatives)
+        set(slow_regex "^(${_alternatives})( |$)")
+        string(APPEND _script [=[
+  foreach(_test IN LISTS @target@_TESTS)
+    if(_test MATCHES "@slow_regex@")
+      set_tests_properties("${_test}" PROPERTIES LABELS "@labels@;slow_under_sanitizers")
+    endif()
+  endforeach()
+]=])
+    endif()
+    string(APPEND _script "endif()\n")
+    string(CONFIGURE "${_script}" _script @ONLY)
+    set(_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+    file(WRITE ${_file} "${_script}")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_file})
+endfunction()
+
 function(ecc_test_folder area)
     file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(NOT _sources)
@@ -21,11 +73,12 @@ function(ecc_test_folder area)
         ECC_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_dependencies(${_target} ecc_engine)
     if(area STREQUAL "validation" OR area STREQUAL "verification")
-        set(_label ${area})
+        set(_labels ${area})
     else()
-        set(_label unit)
+        set(_labels unit ${area})
     endif()
-    gtest_discover_tests(${_target} PROPERTIES LABELS ${_label} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60)
+    ecc_label_tests(${_target} "${_labels}" "${ecc_slow_under_sanitizers_${area}}")
 endfunction()
 
 file(GLOB _areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The CI sanitizer job (README "Building and testing"), run after the Release suite:
+# AddressSanitizer + UndefinedBehaviorSanitizer (presets asan, asan-ci) over the short tests
+# of the engine's areas (solver, neighbours, sph, particles, fibres, io, config, implicit,
+# app: the run loop, checkpoints and restarts through the real executable).
+# ThreadSanitizer (presets tsan, tsan-ci) is not run: Debian's oneTBB is not instrumented,
+# so TSan reports every parallel_for (README "Building and testing").
+# The build compiles only the test programs its tests need (and ecc_engine, which the app
+# tests run). Tests labelled validation, verification or slow_under_sanitizers are left out
+# (tests/CMakeLists.txt). Prints the wall time of
+# every stage and of the whole job.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+job_start=$SECONDS
+stage() {
+    local start=$SECONDS
+    "$@"
+    echo "sanitizer-job: '$*' took $((SECONDS - start)) s" >&2
+}
+
+stage cmake --preset asan
+stage cmake --build --preset asan-ci
+stage ctest --preset asan-ci
+echo "sanitizer-job: passed in $((SECONDS - job_start)) s" >&2
