@@ -97,21 +97,25 @@ template <int D, class T>
 struct NeighbourFields {
     std::array<T, D> x, v;
     T rho, mass;
+
+    // From the columns of a PackedNeighbours row: a row of Reals, or transposed batches.
+    [[gnu::always_inline]] static NeighbourFields from_columns(const T* column) {
+        NeighbourFields out;
+        for (int d = 0; d < D; ++d) {
+            out.x[d] = column[d];
+            out.v[d] = column[D + d];
+        }
+        out.rho = column[PackedNeighbours<D>::rho_column];
+        out.mass = column[PackedNeighbours<D>::mass_column];
+        return out;
+    }
 };
 
 template <class T, int D>
 [[gnu::always_inline]] inline NeighbourFields<D, T> load_fields(const PackedNeighbours<D>& packed,
                                                                 ParticleIndex b) {
     static_assert(std::is_same_v<T, Real>);
-    const Real* row = packed.row(b);
-    NeighbourFields<D, T> out;
-    for (int d = 0; d < D; ++d) {
-        out.x[d] = row[d];
-        out.v[d] = row[D + d];
-    }
-    out.rho = row[PackedNeighbours<D>::rho_column];
-    out.mass = row[PackedNeighbours<D>::mass_column];
-    return out;
+    return NeighbourFields<D, T>::from_columns(packed.row(b));
 }
 template <class T, int D>
 [[gnu::always_inline]] inline NeighbourFields<D, T> load_fields(const PackedNeighbours<D>& packed,
@@ -119,14 +123,7 @@ template <class T, int D>
     static_assert(std::is_same_v<T, Batch>);
     Batch columns[PackedNeighbours<D>::width];
     simd::load_transposed(packed.rows(), b.first, columns);
-    NeighbourFields<D, T> out;
-    for (int d = 0; d < D; ++d) {
-        out.x[d] = columns[d];
-        out.v[d] = columns[D + d];
-    }
-    out.rho = columns[PackedNeighbours<D>::rho_column];
-    out.mass = columns[PackedNeighbours<D>::mass_column];
-    return out;
+    return NeighbourFields<D, T>::from_columns(columns);
 }
 
 // Sum of a scalar or of a batch's lanes.
