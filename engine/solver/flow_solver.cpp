@@ -163,8 +163,8 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                 break;
             }
             assemble_viscous_ = [this, w](Real interval) {
-                viscous_system_.assemble(scene_.fluid, fields_.mu_eff, grid_, neighbours_,
-                                         scene_.walls, wall_grid_, w, wall_friction_, interval);
+                viscous_system_.assemble(packed_, fields_.mu_eff, grid_, neighbours_, scene_.walls,
+                                         wall_grid_, w, wall_friction_, interval);
             };
         },
         kernel_);

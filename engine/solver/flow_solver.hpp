@@ -77,6 +77,8 @@ public:
     const CellGrid<D>& wall_grid() const { return wall_grid_; }
     // The fluid's neighbour list (pairs within support + skin at the last build).
     const NeighbourList<D>& fluid_neighbours() const { return neighbours_; }
+    // The fluid's packed neighbour rows of the last evaluation.
+    const pair_loop::PackedNeighbours<D>& packed_neighbours() const { return packed_; }
 
     // The first problem in the current state, if any (stability_check.hpp); with the
     // implicit viscous step also cg_max_failures solves that did not converge.

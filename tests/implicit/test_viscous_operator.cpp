@@ -109,7 +109,7 @@ void expect_symmetric_positive_definite(FlowScene<2> scene, const SolverSettings
               100 * *std::min_element(mu.begin(), mu.end())); // a real spread of mu_eff
     ViscousSystem<2> system;
     const Real tau = 1e-3;
-    system.assemble(solver.fluid(), mu, solver.fluid_grid(), solver.fluid_neighbours(),
+    system.assemble(solver.packed_neighbours(), mu, solver.fluid_grid(), solver.fluid_neighbours(),
                     solver.scene().walls, solver.wall_grid(), CubicSplineKernel<2>(s.h),
                     friction_model(s), tau);
     ASSERT_GT(system.entries(), 10 * system.size());
@@ -164,8 +164,8 @@ TEST(ViscousSystem, MatchesTheExplicitPairFormAndWallFriction) {
 
     ViscousSystem<2> system;
     const Real tau = 1e-4;
-    system.assemble(p, without.fields().mu_eff, without.fluid_grid(), without.fluid_neighbours(),
-                    without.scene().walls, without.wall_grid(),
+    system.assemble(without.packed_neighbours(), without.fields().mu_eff, without.fluid_grid(),
+                    without.fluid_neighbours(), without.scene().walls, without.wall_grid(),
                     CubicSplineKernel<2>(implicit_settings.h), friction_model(implicit_settings),
                     tau);
     const Vectors v = {p.v[0], p.v[1]};
