@@ -10,6 +10,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include "boundary/motion.hpp"
+#include "fibres/implicit_links.hpp"
 #include "fibres/link_forces.hpp"
 #include "solver/density_filter.hpp"
 #include "solver/gradient_pass.hpp"
@@ -219,7 +220,7 @@ void FlowSolver<D>::evaluate() {
     pair_rate_.resize(scene_.fluid.size());
     packed_.pack(scene_.fluid);
     passes_();
-    if (scene_.fibres && !scene_.fluid.links.empty()) {
+    if (scene_.fibres && !scene_.fluid.links.empty() && !settings_.implicit_fibre_links) {
         ScopedPhase timed(phase_times_, Phase::link_forces);
         add_link_accelerations<D>(scene_.fluid, scene_.fibres->axial_stiffness(), fields_.dv,
                                   grid_.periods());
@@ -253,8 +254,20 @@ TimeStep FlowSolver<D>::evaluation_time_step() const {
     parameters.cfl = settings_.cfl;
     parameters.viscous_coefficient = settings_.viscous_dt_coefficient;
     parameters.viscous_limit = !settings_.implicit_viscosity;
-    parameters.fibre_link = link_time_step_;
+    if (!settings_.implicit_fibre_links) {
+        parameters.fibre_link = link_time_step_;
+    }
     return compute_time_step(parameters, maxima);
+}
+
+template <int D>
+void FlowSolver<D>::solve_fibre_links(Real interval) {
+    if (!settings_.implicit_fibre_links || !scene_.fibres || scene_.fluid.links.empty()) {
+        return;
+    }
+    ScopedPhase timed(phase_times_, Phase::link_forces);
+    apply_implicit_link_step<D>(scene_.fluid, scene_.fibres->axial_stiffness(), grid_.periods(),
+                                interval);
 }
 
 template <int D>
@@ -313,8 +326,11 @@ void FlowSolver<D>::solve_viscous_step(Real interval, const char* stage) {
 // not L-stable: stiff modes (mu_0 in a plug, the wall friction at nu_w dt / h^2 >> 1)
 // would flip sign every step instead of decaying. The price is first order in the
 // viscous term, O(nu k^2 dt) per step for a mode of wavenumber k: small for the flow's
-// modes at the acoustic dt. Warm starts: the predictor from v^n extrapolated with the
-// last step's change, the corrector from 2 v* - v^n.
+// modes at the acoustic dt. The fibre links (fibre_link_solver = implicit, the default)
+// follow each velocity update as a second backward-Euler step over the same interval,
+// fibre by fibre, at the evaluation's positions (x^n, then x*): operator splitting,
+// first order in the links too (fibres/implicit_links.hpp). Warm starts: the predictor from v^n
+// extrapolated with the last step's change, the corrector from 2 v* - v^n.
 template <int D>
 void FlowSolver<D>::step() {
     Particles& p = scene_.fluid;
@@ -348,18 +364,24 @@ void FlowSolver<D>::step() {
     }
     const Real dt = dt_;
     const Real half = 0.5 * dt;
+    // Predict to t^n + dt/2 from the rates at t^n: the velocities (the viscous solve, or
+    // explicitly), the fibre links' step at the positions x^n, then density and positions.
     if (implicit) {
         solve_viscous_step(half, "predictor");
+    } else {
+        ScopedPhase timed(phase_times_, Phase::integration);
+        parallel_over(p.size(), [&](std::size_t a) {
+            for (int d = 0; d < D; ++d) {
+                p.v[d][a] = (*f.v_start[d])[a] + half * (*f.dv[d])[a];
+            }
+        });
     }
+    solve_fibre_links(half);
     {
         ScopedPhase timed(phase_times_, Phase::integration);
-        // Predict to t^n + dt/2 from the rates at t^n.
         parallel_over(p.size(), [&](std::size_t a) {
             p.rho[a] += half * f.drho[a];
             for (int d = 0; d < D; ++d) {
-                if (!implicit) {
-                    p.v[d][a] = (*f.v_start[d])[a] + half * (*f.dv[d])[a];
-                }
                 p.x[d][a] += half * (*f.dx[d])[a];
             }
         });
@@ -380,19 +402,25 @@ void FlowSolver<D>::step() {
             });
         }
     }
+    // Correct to t^n + dt/2 with those rates, then phi^(n+1) = 2 phi^(n+1/2) - phi^n, that
+    // is phi^n + dt * rate*: velocities first, the links' step at the positions x*, then
+    // density and positions.
     if (implicit) {
         solve_viscous_step(dt, "corrector");
+    } else {
+        ScopedPhase timed(phase_times_, Phase::integration);
+        parallel_over(p.size(), [&](std::size_t a) {
+            for (int d = 0; d < D; ++d) {
+                p.v[d][a] = (*f.v_start[d])[a] + dt * (*f.dv[d])[a];
+            }
+        });
     }
+    solve_fibre_links(dt);
     {
         ScopedPhase timed(phase_times_, Phase::integration);
-        // Correct to t^n + dt/2 with those rates, then phi^(n+1) = 2 phi^(n+1/2) - phi^n,
-        // that is phi^n + dt * rate*.
         parallel_over(p.size(), [&](std::size_t a) {
             p.rho[a] = f.rho_start[a] + dt * f.drho[a];
             for (int d = 0; d < D; ++d) {
-                if (!implicit) {
-                    p.v[d][a] = (*f.v_start[d])[a] + dt * (*f.dv[d])[a];
-                }
                 p.x[d][a] = (*f.x_start[d])[a] + dt * (*f.dx[d])[a];
             }
         });

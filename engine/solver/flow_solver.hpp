@@ -8,7 +8,9 @@
 // The kernel, the kernel correction and the viscous term are chosen once, at construction,
 // by instantiating the passes for them; the rheology law is visited once per evaluation.
 // With `implicit_viscosity` the pair-form viscous term and the wall friction are
-// integrated by backward Euler (the scheme: flow_solver.cpp, step()).
+// integrated by backward Euler (the scheme: flow_solver.cpp, step()); with
+// `implicit_fibre_links` (the default) the link tension too, fibre by fibre
+// (fibres/implicit_links.hpp), after the velocity update of each half step.
 #include <array>
 #include <functional>
 #include <optional>
@@ -102,6 +104,9 @@ private:
     // rates dv (viscous_system.hpp), at the state of the last evaluation; p.v holds the
     // initial guess and gets the solution. `stage` names the solve in a warning.
     void solve_viscous_step(Real interval, const char* stage);
+    // With fibre_link_solver = implicit: the links' backward-Euler step over `interval`
+    // (fibres/implicit_links.hpp), on the velocities, at the evaluation's positions.
+    void solve_fibre_links(Real interval);
 
     FlowScene<D> scene_;
     SolverSettings settings_;

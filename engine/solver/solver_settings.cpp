@@ -61,6 +61,9 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .integer("cg_max_failures", 10,
                  "implicit viscous solve: the run stops after this many unconverged solves", 1,
                  1000000000)
+        .choice("fibre_link_solver", "implicit", {"explicit", "implicit"},
+                "fibre link tension: linearised backward Euler per fibre, or explicit with the "
+                "fibre-link time-step limit")
         // The run loop's (solver/flow_run.cpp), for every flow case.
         .real("checkpoint_interval_min", 10.0, "min",
               "wall-clock minutes between checkpoints (checkpoint.bin); 0: only at the end", 0.0,
@@ -131,6 +134,7 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
     s.cg_tolerance = c.real("cg_tolerance");
     s.cg_max_iterations = static_cast<int>(c.integer("cg_max_iterations"));
     s.cg_max_failures = static_cast<int>(c.integer("cg_max_failures"));
+    s.implicit_fibre_links = c.text("fibre_link_solver") == "implicit";
     return s;
 }
 

@@ -46,7 +46,7 @@ SolverDefaults default_solver_settings(int dimension);
 // density_filter_interval, cfl, viscous_dt_coefficient, neighbour_skin, rheology, rho0,
 // mu_B, tau_B, mu0_over_muB, papanastasiou_m, hb_consistency, hb_index, wall_viscosity,
 // wall_velocity_gain, depth_ramp, viscosity_solver, viscous_form, cg_tolerance,
-// cg_max_iterations, cg_max_failures.
+// cg_max_iterations, cg_max_failures, fibre_link_solver.
 void add_solver_parameters(ParameterSchema& schema, const SolverDefaults& defaults);
 
 struct SolverSettings {
@@ -76,6 +76,8 @@ struct SolverSettings {
     // preconditioned conjugate gradient (solver/viscous_system.hpp, conjugate_gradient.hpp);
     // needs the pair form.
     bool implicit_viscosity = false;
+    // fibre_link_solver: fibres/implicit_links.hpp; false: explicit, with its dt limit.
+    bool implicit_fibre_links = true;
     Real cg_tolerance = 1e-6;    // relative residual |b - A x| / |b| of a solve
     int cg_max_iterations = 500; // a solve that has not converged by then has failed
     int cg_max_failures = 10;    // the run stops at this many failed solves

@@ -171,33 +171,40 @@ TEST(StabilityCheck, NamesTheFirstBadParticle) {
 namespace ecc {
 namespace {
 
-// The fibre links enter every evaluation: with fibres, dv differs from the same scene
-// without them by exactly the link accelerations, and a light fibre sets the time step.
-TEST(FlowSolver, FibreLinkForcesEnterTheEvaluation) {
+// A blob of water with a chain of three light fibre particles stretched 10 % along x
+// inside it; the fibre material only `with_fibres` (otherwise the links are inert).
+FlowScene<2> blob_with_stretched_fibre(const SolverSettings& s, bool with_fibres) {
+    FlowScene<2> scene = free_blob(s);
+    for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+        scene.fluid.v[0][a] = scene.fluid.v[1][a] = 0;
+    }
+    FibreParameters fibre;
+    fibre.particles_per_fibre = 3;
+    fibre.length = 0.002;
+    const Real stretched = 1.1 * fibre.rest_length();
+    ParticleIndex previous = 0;
+    for (int k = 0; k < 3; ++k) {
+        const Real x[2] = {0.02 + k * stretched, 0.0251};
+        const ParticleIndex i = scene.fluid.add(Kind::fibre, x, 1000, 1e-5, 0);
+        if (k > 0) {
+            scene.fluid.links.add(previous, i, fibre.rest_length());
+        }
+        previous = i;
+    }
+    if (with_fibres) {
+        scene.fibres = fibre;
+    }
+    return scene;
+}
+
+// fibre_link_solver = explicit: the fibre links enter every evaluation: with fibres, dv
+// differs from the same scene without them by exactly the link accelerations, and a light
+// fibre sets the time step.
+TEST(FlowSolver, ExplicitFibreLinkForcesEnterTheEvaluation) {
     SolverSettings s = water(2, 0.0025);
+    s.implicit_fibre_links = false;
     auto scene_with_fibre = [&](bool with_fibres) {
-        FlowScene<2> scene = free_blob(s);
-        for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
-            scene.fluid.v[0][a] = scene.fluid.v[1][a] = 0;
-        }
-        FibreParameters fibre;
-        fibre.particles_per_fibre = 3;
-        fibre.length = 0.002;
-        // A chain stretched 10 % along x, inside the blob.
-        const Real stretched = 1.1 * fibre.rest_length();
-        ParticleIndex previous = 0;
-        for (int k = 0; k < 3; ++k) {
-            const Real x[2] = {0.02 + k * stretched, 0.0251};
-            const ParticleIndex i = scene.fluid.add(Kind::fibre, x, 1000, 1e-5, 0);
-            if (k > 0) {
-                scene.fluid.links.add(previous, i, fibre.rest_length());
-            }
-            previous = i;
-        }
-        if (with_fibres) {
-            scene.fibres = fibre;
-        }
-        return scene;
+        return blob_with_stretched_fibre(s, with_fibres);
     };
     FlowSolver<2> with(scene_with_fibre(true), s);
     FlowSolver<2> without(scene_with_fibre(false), s);
@@ -225,6 +232,45 @@ TEST(FlowSolver, FibreLinkForcesEnterTheEvaluation) {
     EXPECT_EQ(checked, 3);
     with.step();
     EXPECT_EQ(with.limited_by(), TimeStepCriterion::fibre_link);
+}
+
+// fibre_link_solver = implicit (the default): the links stay out of the evaluation and of
+// the time step, and act in the step: over one step the chain's ends are pulled toward its
+// middle, by less than the explicit dt T / m (backward Euler over a stiff link), and the
+// step is several times the explicit fibre-link limit.
+TEST(FlowSolver, ImplicitFibreLinksActInTheStepWithoutLimitingIt) {
+    const SolverSettings s = water(2, 0.0025);
+    ASSERT_TRUE(s.implicit_fibre_links);
+    FlowSolver<2> with(blob_with_stretched_fibre(s, true), s);
+    FlowSolver<2> without(blob_with_stretched_fibre(s, false), s);
+    with.evaluate();
+    without.evaluate();
+    for (int d = 0; d < 2; ++d) {
+        EXPECT_EQ(*with.fields().dv[d], *without.fields().dv[d]);
+    }
+    with.step();
+    without.step();
+    EXPECT_NE(with.limited_by(), TimeStepCriterion::fibre_link);
+    const FibreParameters fibre = *with.scene().fibres;
+    const Real link_limit = 0.2 * std::sqrt(1e-5 * fibre.rest_length() / fibre.axial_stiffness());
+    const Real dt = with.time();
+    EXPECT_GT(dt, 5 * link_limit);
+    const Real tension = fibre.axial_stiffness() * 0.1;
+    const Particles& p = with.fluid();
+    const Particles& q = without.fluid();
+    int checked = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        if (p.kind[a] != Kind::fibre || p.id[a] == p.size() - 2) {
+            continue;
+        }
+        ASSERT_EQ(p.id[a], q.id[a]);
+        const Real pull = p.id[a] == p.size() - 3 ? 1 : -1; // the first toward +x
+        const Real change = pull * (p.v[0][a] - q.v[0][a]);
+        EXPECT_GT(change, 0) << "id " << p.id[a];
+        EXPECT_LT(change, dt * tension / p.mass[a]) << "id " << p.id[a];
+        ++checked;
+    }
+    EXPECT_EQ(checked, 2);
 }
 
 } // namespace
