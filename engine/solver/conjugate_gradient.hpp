@@ -4,9 +4,12 @@
 // solver/viscous_system.hpp), matrix-free: the System supplies one row of A at a time,
 //
 //   system.size()                                  rows n
-//   system.row(a, x, y)       y_d = (A x_d)_a      for d < D (x: D arrays of n)
+//   system.row(a, x, y)       y_d = (A x_d)_a      for d < D (x interleaved: x_d of row b
+//                                                  at x[D b + d])
 //   system.inverse_diagonal(a)                     1 / A_aa
 //
+// The iterates are kept interleaved, so that a row's product reads each neighbour's D
+// components from one place (one cache line) rather than from D arrays.
 // The D recurrences run in lockstep, each with its own alpha and beta (the Krylov space
 // of each component), so one sweep over the matrix serves all D. They stop together when
 //   sqrt(sum_d |b_d - A x_d|^2) <= tolerance sqrt(sum_d |b_d|^2)
@@ -37,8 +40,6 @@ struct ConjugateGradientResult {
 template <int D>
 class ConjugateGradient {
 public:
-    using Vectors = std::array<AlignedVector<Real>, D>;
-
     // Solves A x_d = b_d; x holds the initial guess (the warm start) and gets the solution
     // (the last iterate if the cap is reached). A non-finite residual ends the solve as
     // failed at once.
@@ -48,25 +49,25 @@ public:
                                   int max_iterations) {
         const std::size_t n = system.size();
         resize(n);
-        std::array<Real*, D> r, p, q;
-        std::array<const Real*, D> x_in, p_in;
-        for (int d = 0; d < D; ++d) {
-            r[d] = r_[d].data();
-            p[d] = p_[d].data();
-            q[d] = q_[d].data();
-            x_in[d] = x[d];
-            p_in[d] = p[d];
-        }
+        Real* xi = x_.data();
+        Real* r = r_.data();
+        Real* p = p_.data();
+        Real* q = q_.data();
+        for_blocks(n, [&](std::size_t a) {
+            for (int d = 0; d < D; ++d) {
+                xi[D * a + d] = x[d][a];
+            }
+        });
         // r = b - A x, p = z = M^-1 r.
         const Sums start = block_sums(n, [&](std::size_t a, Sums& s) {
             std::array<Real, D> ax;
-            system.row(a, x_in, ax);
+            system.row(a, xi, ax);
             const Real inverse = system.inverse_diagonal(a);
             for (int d = 0; d < D; ++d) {
                 const Real residual = b[d][a] - ax[d];
-                r[d][a] = residual;
-                p[d][a] = inverse * residual;
-                s[d] += residual * p[d][a];        // r.z
+                r[D * a + d] = residual;
+                p[D * a + d] = inverse * residual;
+                s[d] += residual * p[D * a + d];   // r.z
                 s[D + d] += residual * residual;   // r.r
                 s[2 * D + d] += b[d][a] * b[d][a]; // b.b
             }
@@ -92,10 +93,10 @@ public:
             // q = A p, alpha = r.z / p.q.
             const Sums pq = block_sums(n, [&](std::size_t a, Sums& s) {
                 std::array<Real, D> ap;
-                system.row(a, p_in, ap);
+                system.row(a, p, ap);
                 for (int d = 0; d < D; ++d) {
-                    q[d][a] = ap[d];
-                    s[d] += p[d][a] * ap[d];
+                    q[D * a + d] = ap[d];
+                    s[d] += p[D * a + d] * ap[d];
                 }
             });
             std::array<Real, D> alpha;
@@ -106,10 +107,11 @@ public:
             const Sums updated = block_sums(n, [&](std::size_t a, Sums& s) {
                 const Real inverse = system.inverse_diagonal(a);
                 for (int d = 0; d < D; ++d) {
-                    x[d][a] += alpha[d] * p[d][a];
-                    r[d][a] -= alpha[d] * q[d][a];
-                    s[d] += r[d][a] * r[d][a] * inverse;
-                    s[D + d] += r[d][a] * r[d][a];
+                    const std::size_t i = D * a + d;
+                    xi[i] += alpha[d] * p[i];
+                    r[i] -= alpha[d] * q[i];
+                    s[d] += r[i] * r[i] * inverse;
+                    s[D + d] += r[i] * r[i];
                 }
             });
             std::array<Real, D> beta;
@@ -123,12 +125,17 @@ public:
             for_blocks(n, [&](std::size_t a) {
                 const Real inverse = system.inverse_diagonal(a);
                 for (int d = 0; d < D; ++d) {
-                    p[d][a] = inverse * r[d][a] + beta[d] * p[d][a];
+                    p[D * a + d] = inverse * r[D * a + d] + beta[d] * p[D * a + d];
                 }
             });
             ++result.iterations;
             result.relative_residual = std::sqrt(residual_norm2 / rhs_norm2);
         }
+        for_blocks(n, [&](std::size_t a) {
+            for (int d = 0; d < D; ++d) {
+                x[d][a] = xi[D * a + d];
+            }
+        });
         result.converged = result.relative_residual <= tolerance;
         return result;
     }
@@ -138,10 +145,8 @@ private:
     using Sums = std::array<Real, 3 * D>;
 
     void resize(std::size_t n) {
-        for (int d = 0; d < D; ++d) {
-            r_[d].resize(n);
-            p_[d].resize(n);
-            q_[d].resize(n);
+        for (AlignedVector<Real>* v : {&x_, &r_, &p_, &q_}) {
+            v->resize(D * n);
         }
         partial_.resize((n + block_size - 1) / block_size);
     }
@@ -181,7 +186,7 @@ private:
         return total;
     }
 
-    Vectors r_, p_, q_;
+    AlignedVector<Real> x_, r_, p_, q_; // interleaved, D * n
     std::vector<Sums> partial_;
 };
 

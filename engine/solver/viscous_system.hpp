@@ -53,19 +53,19 @@ public:
                   const WallForceModel<D>& friction, Real tau);
 
     std::size_t size() const { return diagonal_.size(); }
-    // y_d = (A x_d)_a.
-    void row(std::size_t a, const std::array<const Real*, D>& x, std::array<Real, D>& y) const {
+    // y_d = (A x_d)_a, x interleaved (x_d of particle b at x[D b + d]).
+    void row(std::size_t a, const Real* x, std::array<Real, D>& y) const {
         const ParticleIndex* index = neighbours_->indices();
         const std::size_t end = neighbours_->start(static_cast<ParticleIndex>(a + 1));
         std::array<Real, D> off{};
         for (std::size_t j = neighbours_->start(static_cast<ParticleIndex>(a)); j != end; ++j) {
-            const ParticleIndex b = index[j];
+            const Real* xb = x + D * std::size_t{index[j]};
             for (int d = 0; d < D; ++d) {
-                off[d] += weight_[j] * x[d][b];
+                off[d] += weight_[j] * xb[d];
             }
         }
         for (int d = 0; d < D; ++d) {
-            y[d] = diagonal_[a] * x[d][a] - off[d];
+            y[d] = diagonal_[a] * x[D * a + d] - off[d];
         }
     }
     Real inverse_diagonal(std::size_t a) const { return inverse_diagonal_[a]; }

@@ -2,6 +2,7 @@
 // constructed symmetric positive definite system with a known solution.
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -20,19 +21,30 @@ struct Tridiagonal {
     std::size_t size() const { return n; }
     Real diagonal(std::size_t a) const { return 2 + shift + static_cast<Real>(a % 7); }
     Real inverse_diagonal(std::size_t a) const { return 1 / diagonal(a); }
-    void row(std::size_t a, const std::array<const Real*, 2>& x, std::array<Real, 2>& y) const {
+    // x interleaved: component d of row b at x[2 b + d].
+    void row(std::size_t a, const Real* x, std::array<Real, 2>& y) const {
         for (int d = 0; d < 2; ++d) {
-            Real s = diagonal(a) * x[d][a];
+            Real s = diagonal(a) * x[2 * a + d];
             if (a > 0) {
-                s -= x[d][a - 1];
+                s -= x[2 * (a - 1) + d];
             }
             if (a + 1 < n) {
-                s -= x[d][a + 1];
+                s -= x[2 * (a + 1) + d];
             }
             y[d] = s;
         }
     }
 };
+
+// The two components of v interleaved, as the system's rows read them.
+std::vector<Real> interleaved(const std::array<AlignedVector<Real>, 2>& v) {
+    std::vector<Real> out(2 * v[0].size());
+    for (std::size_t a = 0; a < v[0].size(); ++a) {
+        out[2 * a] = v[0][a];
+        out[2 * a + 1] = v[1][a];
+    }
+    return out;
+}
 
 struct Problem {
     Tridiagonal system{10000, 0.01};
@@ -49,8 +61,9 @@ struct Problem {
             }
         }
         std::array<Real, 2> y;
+        const std::vector<Real> exact_rows = interleaved(exact);
         for (std::size_t a = 0; a < system.n; ++a) {
-            system.row(a, {exact[0].data(), exact[1].data()}, y);
+            system.row(a, exact_rows.data(), y);
             b[0][a] = y[0];
             b[1][a] = y[1];
         }
@@ -64,8 +77,9 @@ struct Problem {
     Real true_relative_residual() const {
         Real r2 = 0, b2 = 0;
         std::array<Real, 2> y;
+        const std::vector<Real> x_rows = interleaved(x);
         for (std::size_t a = 0; a < system.n; ++a) {
-            system.row(a, {x[0].data(), x[1].data()}, y);
+            system.row(a, x_rows.data(), y);
             for (int d = 0; d < 2; ++d) {
                 r2 += (b[d][a] - y[d]) * (b[d][a] - y[d]);
                 b2 += b[d][a] * b[d][a];

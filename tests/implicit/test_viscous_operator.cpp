@@ -3,6 +3,7 @@
 // the same viscous and friction accelerations as the explicit pair form.
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -75,9 +76,14 @@ Vectors product(const ViscousSystem<2>& system, const Vectors& x) {
     for (auto& c : y) {
         c.resize(system.size());
     }
+    std::vector<Real> rows(2 * system.size()); // x interleaved, as the rows read it
+    for (std::size_t a = 0; a < system.size(); ++a) {
+        rows[2 * a] = x[0][a];
+        rows[2 * a + 1] = x[1][a];
+    }
     std::array<Real, 2> row;
     for (std::size_t a = 0; a < system.size(); ++a) {
-        system.row(a, {x[0].data(), x[1].data()}, row);
+        system.row(a, rows.data(), row);
         y[0][a] = row[0];
         y[1][a] = row[1];
     }
