@@ -261,6 +261,23 @@ TimeStep FlowSolver<D>::evaluation_time_step() const {
 }
 
 template <int D>
+void FlowSolver<D>::update_velocities(Real interval, const char* stage) {
+    if (settings_.implicit_viscosity) {
+        solve_viscous_step(interval, stage);
+    } else {
+        ScopedPhase timed(phase_times_, Phase::integration);
+        Particles& p = scene_.fluid;
+        const FluidFields<D>& f = fields_;
+        parallel_over(p.size(), [&](std::size_t a) {
+            for (int d = 0; d < D; ++d) {
+                p.v[d][a] = (*f.v_start[d])[a] + interval * (*f.dv[d])[a];
+            }
+        });
+    }
+    solve_fibre_links(interval);
+}
+
+template <int D>
 void FlowSolver<D>::solve_fibre_links(Real interval) {
     if (!settings_.implicit_fibre_links || !scene_.fibres || scene_.fluid.links.empty()) {
         return;
@@ -366,17 +383,7 @@ void FlowSolver<D>::step() {
     const Real half = 0.5 * dt;
     // Predict to t^n + dt/2 from the rates at t^n: the velocities (the viscous solve, or
     // explicitly), the fibre links' step at the positions x^n, then density and positions.
-    if (implicit) {
-        solve_viscous_step(half, "predictor");
-    } else {
-        ScopedPhase timed(phase_times_, Phase::integration);
-        parallel_over(p.size(), [&](std::size_t a) {
-            for (int d = 0; d < D; ++d) {
-                p.v[d][a] = (*f.v_start[d])[a] + half * (*f.dv[d])[a];
-            }
-        });
-    }
-    solve_fibre_links(half);
+    update_velocities(half, "predictor");
     {
         ScopedPhase timed(phase_times_, Phase::integration);
         parallel_over(p.size(), [&](std::size_t a) {
@@ -405,17 +412,7 @@ void FlowSolver<D>::step() {
     // Correct to t^n + dt/2 with those rates, then phi^(n+1) = 2 phi^(n+1/2) - phi^n, that
     // is phi^n + dt * rate*: velocities first, the links' step at the positions x*, then
     // density and positions.
-    if (implicit) {
-        solve_viscous_step(dt, "corrector");
-    } else {
-        ScopedPhase timed(phase_times_, Phase::integration);
-        parallel_over(p.size(), [&](std::size_t a) {
-            for (int d = 0; d < D; ++d) {
-                p.v[d][a] = (*f.v_start[d])[a] + dt * (*f.dv[d])[a];
-            }
-        });
-    }
-    solve_fibre_links(dt);
+    update_velocities(dt, "corrector");
     {
         ScopedPhase timed(phase_times_, Phase::integration);
         parallel_over(p.size(), [&](std::size_t a) {

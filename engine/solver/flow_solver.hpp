@@ -100,6 +100,9 @@ private:
     void move_walls_to_time(Real t);
     TimeStep evaluation_time_step() const;
     void update_pressure();
+    // v = v_start + interval * rates, with the implicit viscous step if chosen, then the
+    // fibre links' implicit step if chosen (flow_solver.cpp, step()).
+    void update_velocities(Real interval, const char* stage);
     // Backward Euler for the viscous term over `interval` from v_start with the explicit
     // rates dv (viscous_system.hpp), at the state of the last evaluation; p.v holds the
     // initial guess and gets the solution. `stage` names the solve in a warning.
