@@ -20,21 +20,48 @@
 // friction term of model.md section 4 has with nu_w in place of 2 nu. t_end is eight times the
 // slowest decay time H^2/(pi^2 nu) of the start-up, so the transient has decayed to e^-8 ~ 3e-4.
 //
+// bingham-poiseuille-2d departs from these defaults in three keys, each found necessary:
+// - wall_viscosity = 2 mu_w / rho with mu_w the Cross law's viscosity at the wall, where the
+//   shear stress is rho g_x H / 2 by the force balance (mu_w = 2.0 mu_B at the defaults):
+//   the same rule as above with the viscosity the fluid has at the wall. The friction is a
+//   linear drag and the stress it must carry is fixed, so with 2 mu_B / rho the first row
+//   runs at the Newtonian wall speed (6.3e-3 against the Cross law's 2.6e-3 m/s).
+// - coef_c = 20: the repulsive wall's strength A = 0.01 c^2/(beta^2 h) = g H_ref / h does
+//   not depend on coef_c and nothing presses the fluid onto the plates, so the fluid
+//   compresses until its pressure holds the wall force, by ~1/coef_c^2: at coef_c = 4 by
+//   5-6 %, the first row standing 1.0 mm off the plate instead of 0.5 mm (twice the
+//   Bingham velocities); at 20 by 0.4 %, the rows where they started.
+// - density_filter_interval = 0: the Shepard filter runs every so many steps, so the
+//   explicit viscous step (25-100 times more steps, its limit set by the plug's viscosity)
+//   filters that much more often per second than the implicit one, and with it the two
+//   steady profiles differ by 30 % (L2) at H = 10 dx; it also walks the second row of
+//   particles off its lattice height (1.5 -> 1.68 mm at t_end). Without it they agree to
+//   1e-5 and the rows stay put.
+// Its profile is not quite steady at t_end: as the rows slide past each other the lattice
+// neighbourhoods cycle (a row offset of dx every ~0.5 s), and the profile with them
+// (profile_error_l2 between 0.107 and 0.146 over t = 0.3-1 s at H = 20 dx).
+//
 // Indices: profile_error_l2 (|| u - u_exact || / || u_exact || over the rows), and
 // poiseuille: u_max_m_s, u_max_exact_m_s, and the least-squares fit u = slip + b z (H - z)
 // over the particles: curvature_error |b - g_x/(2 nu)| / (g_x/(2 nu)) (the bulk viscous
-// term) and wall_slip_m_s (the wall model); bingham: plug_half_width_m (where the rows'
-// shear rate crosses the Cross law's yield shear rate tau_B / sqrt(mu_0 mu_B), at which
-// its stress equals tau_B), plug_half_width_exact_m, plug_half_width_error; couette:
-// shear_rate_1_s (mean over the rows more than 2h from the plates), shear_rate_error.
+// term) and wall_slip_m_s (the wall model); bingham: plug_half_width_m (where the shear
+// rate between neighbouring rows crosses the Cross law's yield shear rate
+// tau_B / sqrt(mu_0 mu_B), at which its stress equals tau_B: measure/channel_profile.hpp),
+// plug_half_width_exact_m, plug_half_width_error, u_centre_m_s, u_centre_exact_m_s and
+// profile_error_l2_cross (against the Cross law's own exact profile,
+// measure/cross_channel_solution.hpp); couette: shear_rate_1_s (mean over the rows more
+// than 2h from the plates), shear_rate_error. Every channel case writes its final profile
+// to profile.csv (z_m, u_m_s, u_exact_m_s, shear_rate_1_s: the rows of the indices).
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <numbers>
-#include <optional>
 
 #include "app/case_registry.hpp"
+#include "io/csv_table.hpp"
 #include "measure/channel_profile.hpp"
+#include "measure/cross_channel_solution.hpp"
 #include "scene/periodic_channel.hpp"
 #include "solver/flow_run.hpp"
 
@@ -42,6 +69,17 @@ namespace ecc {
 namespace {
 
 enum class Channel { poiseuille, bingham, couette };
+
+// The Cross channel of the defaults `d`, with mu_0 = 1000 mu_B (the mu0_over_muB default of
+// solver/solver_settings.cpp, which SolverDefaults does not carry).
+CrossChannel cross_channel_defaults(const SolverDefaults& d, Real acceleration, Real height) {
+    return {.density = d.rho0,
+            .plastic_viscosity = d.mu_b,
+            .yield_stress = d.tau_b,
+            .zero_shear_viscosity = 1000 * d.mu_b,
+            .acceleration = acceleration,
+            .height = height};
+}
 
 ParameterSchema channel_parameters(Channel kind) {
     SolverDefaults d = default_solver_settings(2);
@@ -57,7 +95,15 @@ ParameterSchema channel_parameters(Channel kind) {
     d.artificial_viscosity = 0;
     d.coef_c = 4;
     d.depth_ramp = "uniform";
-    const Real height = 0.02;
+    const Real height = 0.02, acceleration = 1.0;
+    if (kind == Channel::bingham) {
+        const CrossChannel cross = cross_channel_defaults(d, acceleration, height);
+        const Real wall_stress = cross.density * acceleration * height / 2;
+        const Real wall_viscosity = wall_stress / cross_shear_rate(cross, wall_stress);
+        d.wall_viscosity = 2 * wall_viscosity / d.rho0;
+        d.coef_c = 20;
+        d.density_filter_interval = 0;
+    }
     d.t_end = 8 * height * height / (std::numbers::pi * std::numbers::pi * d.mu_b / d.rho0);
     ParameterSchema s;
     add_solver_parameters(s, d);
@@ -67,8 +113,8 @@ ParameterSchema channel_parameters(Channel kind) {
     if (kind == Channel::couette) {
         s.real("plate_speed", 0.05, "m/s", "U: velocity of the top plate along x", 1e-6, 100.0);
     } else {
-        s.real("driving_acceleration", 1.0, "m/s^2", "g_x: body force driving the flow along x",
-               1e-6, 1000.0);
+        s.real("driving_acceleration", acceleration, "m/s^2",
+               "g_x: body force driving the flow along x", 1e-6, 1000.0);
     }
     return s;
 }
@@ -111,20 +157,6 @@ std::function<Real(Real)> exact_profile(Channel kind, const ChannelCase& ch,
     return {};
 }
 
-// The height where the rows' shear rate first rises above `yield_rate`, going from the
-// centre towards the bottom plate (linear interpolation between rows); nullopt if never.
-std::optional<Real> yield_height(const ChannelProfile& profile, Real centre, Real yield_rate) {
-    std::optional<Real> found;
-    for (std::size_t j = 1; j < profile.z.size(); ++j) {
-        const Real lo = profile.shear_rate[j - 1], hi = profile.shear_rate[j];
-        if (profile.z[j] <= centre && lo >= yield_rate && hi < yield_rate) {
-            found = profile.z[j - 1] +
-                    (profile.z[j] - profile.z[j - 1]) * (lo - yield_rate) / (lo - hi);
-        }
-    }
-    return found;
-}
-
 void run_channel(RunContext& context, Channel kind) {
     const Config& config = context.config;
     const SolverSettings s = read_solver_settings(config, 2);
@@ -149,9 +181,15 @@ void run_channel(RunContext& context, Channel kind) {
         const ChannelProfile p = profile_of(solver);
         return std::vector<Real>{relative_l2_error(p, exact), p.u[p.u.size() / 2]};
     };
+    const std::filesystem::path out_dir = context.out_dir;
     m.finish = [=](const FlowSolver<2>& solver, RunSummary& summary) {
         const ChannelProfile p = profile_of(solver);
         summary.indices["profile_error_l2"] = relative_l2_error(p, exact);
+        CsvTable table({"z_m", "u_m_s", "u_exact_m_s", "shear_rate_1_s"});
+        for (std::size_t j = 0; j < p.z.size(); ++j) {
+            table.add_row({p.z[j], p.u[j], exact(p.z[j]), p.shear_rate[j]});
+        }
+        table.write(out_dir / "profile.csv");
         if (kind == Channel::poiseuille) {
             summary.indices["u_max_m_s"] = *std::max_element(p.u.begin(), p.u.end());
             summary.indices["u_max_exact_m_s"] = exact(ch.height / 2);
@@ -165,11 +203,20 @@ void run_channel(RunContext& context, Channel kind) {
             const Real yield_rate =
                 s.material.yield_stress /
                 std::sqrt(s.material.zero_shear_viscosity * s.material.plastic_viscosity);
-            const auto edge = yield_height(p, ch.height / 2, yield_rate);
-            const Real half_width = edge ? ch.height / 2 - *edge : 0;
+            const Real half_width = plug_half_width(p, ch.height, yield_rate).value_or(0);
             summary.indices["plug_half_width_m"] = half_width;
             summary.indices["plug_half_width_exact_m"] = y0;
             summary.indices["plug_half_width_error"] = std::abs(half_width - y0) / y0;
+            summary.indices["u_centre_m_s"] = p.u[p.u.size() / 2];
+            summary.indices["u_centre_exact_m_s"] = exact(ch.height / 2);
+            const CrossChannel cross{.density = s.material.density,
+                                     .plastic_viscosity = s.material.plastic_viscosity,
+                                     .yield_stress = s.material.yield_stress,
+                                     .zero_shear_viscosity = s.material.zero_shear_viscosity,
+                                     .acceleration = ch.acceleration,
+                                     .height = ch.height};
+            summary.indices["profile_error_l2_cross"] =
+                relative_l2_error(p, [&](Real z) { return cross_channel_velocity(cross, z); });
         } else {
             Real sum = 0;
             int rows = 0;

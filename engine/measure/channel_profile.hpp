@@ -1,8 +1,9 @@
 #pragma once
-// The velocity profile of a channel flow (Poiseuille, Couette): the fluid's lattice rows
+// The velocity profile of a channel flow (Poiseuille, Bingham, Couette): the fluid's lattice rows
 // z_j = (j + 1/2) dx, each averaged over the period, compared with an exact profile u(z).
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -67,6 +68,38 @@ inline ParabolaFit parabola_fit(const Particles& p, Real height) {
     fit.curvature = (n * sxy - sx * sy) / (n * sxx - sx * sx);
     fit.slip = (sy - fit.curvature * sx) / n;
     return fit;
+}
+
+// The plug half-width of a pressure- or body-force-driven channel flow: the distance from
+// the centre H/2 to where the shear rate, going from the bottom plate towards the centre,
+// last falls below `yield_rate`; nullopt if it never does. The shear rate is the rows'
+// velocity difference |u_(j+1) - u_j| / (z_(j+1) - z_j), placed at the rows' midpoint, and
+// the crossing is interpolated linearly in log(shear rate), which falls off roughly
+// exponentially into the plug. On the Cross law's exact profile (the rows of H = 20 dx) this
+// finds 4.88 mm for 5.00 (2.5 % low; 0.7 % at H = 40 dx); the kernel-smoothed shear rate of
+// the strain-rate pass, whose support reaches into the sheared layer, would give 4.49 mm
+// (10 % low) there, as large as the 10 % the plug is to be held to.
+inline std::optional<Real> plug_half_width(const ChannelProfile& profile, Real height,
+                                           Real yield_rate) {
+    std::optional<Real> edge;
+    Real previous_rate = 0, previous_z = 0;
+    for (std::size_t j = 0; j + 1 < profile.z.size(); ++j) {
+        const Real z = (profile.z[j] + profile.z[j + 1]) / 2;
+        const Real rate =
+            std::abs(profile.u[j + 1] - profile.u[j]) / (profile.z[j + 1] - profile.z[j]);
+        if (j > 0 && z <= height / 2 && previous_rate >= yield_rate && rate < yield_rate) {
+            const Real t =
+                rate > 0 ? std::log(previous_rate / yield_rate) / std::log(previous_rate / rate)
+                         : 1;
+            edge = previous_z + (z - previous_z) * t;
+        }
+        previous_rate = rate;
+        previous_z = z;
+    }
+    if (!edge) {
+        return std::nullopt;
+    }
+    return height / 2 - *edge;
 }
 
 // || u - u_exact ||_2 / || u_exact ||_2 over the rows.

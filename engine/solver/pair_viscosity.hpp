@@ -15,7 +15,12 @@
 //   viscosity that keeps the shear stress continuous across such a jump (two layers in
 //   series, as for the conductivity of layered media), so a plug does not drag the
 //   sheared layer next to it with its own rest viscosity, as the arithmetic mean (the
-//   Morris form's (mu_a + mu_b)/2) would.
+//   Morris form's (mu_a + mu_b)/2) would. Where the Cross viscosity varies continuously but
+//   steeply (the yield zone of bingham-poiseuille-2d: ~30x within two rows at H = 20 dx)
+//   no mean is right: measured there, the harmonic mean lets the yield zone shear too much
+//   (plug half-width 3.83 mm against 5.00, centre 8 % slow), the geometric mean
+//   sqrt(mu_a mu_b) gives 4.38 mm and 16 % slow, the arithmetic 5.11 mm and 28 % slow;
+//   the harmonic one stays, being the closest in velocity (cases/channel_flows.cpp).
 // - The gradient is uncorrected (no Shepard or matrix correction, whatever the
 //   kernel_correction key): then g_ab = g_ba, so the mass-weighted implicit operator with
 //   the entries m_a m_b g_ab is symmetric positive definite (solver/viscous_system.hpp);

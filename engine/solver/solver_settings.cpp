@@ -29,8 +29,8 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .real("artificial_viscosity", d.artificial_viscosity, "", "Monaghan alpha", 0.0, 10.0)
         .boolean("tensile_correction", true, "Monaghan tensile-instability correction")
         .real("xsph_epsilon", 0.5, "", "XSPH position smoothing (0: off)", 0.0, 1.0)
-        .integer("density_filter_interval", 30, "steps between Shepard density filters (0: off)", 0,
-                 100000)
+        .integer("density_filter_interval", d.density_filter_interval,
+                 "steps between Shepard density filters (0: off)", 0, 100000)
         .real("cfl", 0.2, "", "Courant number C_cfl", 0.01, 1.0)
         .real("viscous_dt_coefficient", 0.1, "", "alpha_2 of the viscous time-step limit", 1e-3,
               10.0)

@@ -31,6 +31,7 @@ struct SolverDefaults {
     Real mu_b = 17;
     Real tau_b = 165;
     Real coef_c = 10;
+    int density_filter_interval = 30;
     Real artificial_viscosity = 0.5;
     Real wall_viscosity = 0.2;
     std::string depth_ramp = "sphysics";
