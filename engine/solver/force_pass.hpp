@@ -4,7 +4,17 @@
 //              + sum_b m_b ( tau_a/rho_a^2 + tau_b/rho_b^2 ) . grad_a W~_ab
 //              + g + f_wall,a
 // over fluid and fibre neighbours b (Pi: artificial viscosity, T: tensile correction), and
-// the position rate dr_a/dt = v_a + eps sum_b (m_b / rho_ab) (v_b - v_a) W_ab (XSPH).
+// the position rate dr_a/dt = v_a + eps sum_b (m_b / rho_ab) (v_b - v_a) W_ab / S_a (XSPH,
+// S_a = sum_b (m_b / rho_b) W_ab the Shepard sum of pass 1, self term included).
+//
+// XSPH's sum is normalised by S_a whatever the kernel correction, so that dr_a/dt is
+// v_a moved a fraction eps (S_a - V_a W(0)) / S_a < eps <= 1 of the way to the kernel mean of
+// the neighbours' velocities, never past it (to within the density variation: the weights
+// take rho_ab where S_a takes rho_b). Unnormalised, the weights sum to S_a - V_a W(0),
+// about 1 in the mortar lattice but up to ~2.2 at fibre particles (each carries a mortar
+// particle's volume, model.md section 5, while they sit r0_f = dx/2 or closer apart): with
+// eps = 0.5 such a particle then moved against its own velocity relative to its neighbours,
+// which turns a stretched fibre link into a growing mode (the U-box's 35-100 m/s spikes).
 // Boundary particles act only through f_wall (repulsion and friction, boundary/wall_force).
 //
 // Kernel correction: with `shepard` every gradient is grad_a W / S_a, with `none` it is
@@ -244,8 +254,9 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         for (int d = 0; d < D; ++d) {
             (*f.dv[d])[a] =
                 acceleration(d) + total(wall_batch[d]) + wall_scalar[d] + m.body_force[d];
-            (*f.dx[d])[a] =
-                va[d] + m.xsph_epsilon * (total(batch_sums.xsph[d]) + scalar_sums.xsph[d]);
+            (*f.dx[d])[a] = va[d] + m.xsph_epsilon *
+                                        (total(batch_sums.xsph[d]) + scalar_sums.xsph[d]) /
+                                        f.shepard[a];
         }
         pair_rate[a] = std::max(pair_loop::largest(batch_sums.pair_rate), scalar_sums.pair_rate);
     });
