@@ -13,48 +13,27 @@
 #include "fibre_test_support.hpp"
 #include "fibres/implicit_links.hpp"
 #include "fibres/link_forces.hpp"
+#include "link_chain_support.hpp"
 
 namespace {
 
 using ecc::AlignedVector;
-using ecc::Kind;
 using ecc::Particles;
 using ecc::Real;
+using ecc::testing::link_length;
+using ecc::testing::straight_chain;
 
-constexpr Real r0 = 0.002;                                 // the default link rest length [m]
-constexpr Real mortar_mass = 2065 * 0.004 * 0.004 * 0.004; // a 3D mortar particle [kg]
+constexpr Real r0 = ecc::testing::link_rest_length;
+constexpr Real mortar_mass = ecc::testing::mortar_particle_mass;
 constexpr std::array<Real, 3> no_periods{};
 
 Real axial_stiffness() {
-    return ecc::testing::fibre_parameters(3).axial_stiffness();
+    return ecc::testing::default_axial_stiffness();
 }
 
 // The explicit fibre-link step of model.md section 6 for this chain, C sqrt(m r0 / EA).
 Real link_step(Real coefficient) {
     return coefficient * std::sqrt(mortar_mass * r0 / axial_stiffness());
-}
-
-// A straight chain of n particles `spacing` apart along the unit vector `axis`, linked with
-// rest length r0.
-Particles chain(int n, Real spacing, const std::array<Real, 3>& axis) {
-    Particles p(3);
-    for (int k = 0; k < n; ++k) {
-        const std::array<Real, 3> x{0.01 + k * spacing * axis[0], 0.02 + k * spacing * axis[1],
-                                    0.03 + k * spacing * axis[2]};
-        const auto a = p.add(Kind::fibre, x, 2065, mortar_mass, 0);
-        if (k > 0) {
-            p.links.add(a - 1, a, r0);
-        }
-    }
-    return p;
-}
-
-Real link_length(const Particles& p, const ecc::FibreLink& l) {
-    Real r2 = 0;
-    for (int d = 0; d < 3; ++d) {
-        r2 += (p.x[d][l.j] - p.x[d][l.i]) * (p.x[d][l.j] - p.x[d][l.i]);
-    }
-    return std::sqrt(r2);
 }
 
 // Kinetic energy plus the strain energy EA / (2 r0) (r - r0)^2 of the stretched links.
@@ -94,7 +73,7 @@ void step(Particles& p, Real dt) {
 // Over a short interval the step is the explicit one: dv = tau T / m + O(tau^2 omega^2).
 TEST(ImplicitLinks, ReducesToTheExplicitTensionOverAShortInterval) {
     const std::array<Real, 3> axis{1.0 / 3, 2.0 / 3, 2.0 / 3};
-    Particles p = chain(7, 1.01 * r0, axis);
+    Particles p = straight_chain(7, 1.01 * r0, axis);
     std::array<AlignedVector<Real>, 3> acceleration;
     for (auto& a : acceleration) {
         a.assign(p.size(), 0);
@@ -118,7 +97,7 @@ TEST(ImplicitLinks, ReducesToTheExplicitTensionOverAShortInterval) {
 TEST(ImplicitLinks, ConservesLinearMomentumAndLeavesSlackChainsAlone) {
     std::mt19937_64 random(11);
     std::uniform_real_distribution<Real> u(-1, 1);
-    Particles p = chain(7, r0, {1, 0, 0});
+    Particles p = straight_chain(7, r0, {1, 0, 0});
     for (std::size_t a = 0; a < p.size(); ++a) {
         for (int d = 0; d < 3; ++d) {
             p.x[d][a] += 0.2 * r0 * u(random);
@@ -155,7 +134,7 @@ TEST(ImplicitLinks, ConservesLinearMomentumAndLeavesSlackChainsAlone) {
         EXPECT_NEAR(after[d], before[d], 1e-12 * mortar_mass * p.size());
     }
 
-    Particles slack = chain(7, 0.9 * r0, {0, 1, 0});
+    Particles slack = straight_chain(7, 0.9 * r0, {0, 1, 0});
     slack.v[2][3] = 0.5;
     const Particles slack_start = slack;
     ecc::apply_implicit_link_step<3>(slack, axial_stiffness(), no_periods, link_step(5));
@@ -176,7 +155,7 @@ TEST(ImplicitLinks, LinkOscillationEnergyStaysBoundedAndDecaysAtAnyStep) {
     const Real period = 2 * std::numbers::pi / omega;
     for (const Real coefficient : {0.2, 2.0, 20.0}) {
         for (const Real strain : {0.01, 0.1}) {
-            Particles p = chain(2, (1 + strain) * r0, {1, 0, 0});
+            Particles p = straight_chain(2, (1 + strain) * r0, {1, 0, 0});
             const Real dt = link_step(coefficient);
             const auto steps = static_cast<long>(1000 * period / dt) + 1;
             const Real initial = energy(p);
@@ -201,7 +180,7 @@ TEST(ImplicitLinks, AStretchedChainReleasesItsTensionAndStaysOnItsLine) {
     constexpr int n = 7;
     constexpr Real strain = 0.01;
     const std::array<Real, 3> axis{1.0 / 3, 2.0 / 3, 2.0 / 3};
-    Particles p = chain(n, (1 + strain) * r0, axis);
+    Particles p = straight_chain(n, (1 + strain) * r0, axis);
     const std::array<Real, 3> origin{p.x[0][0], p.x[1][0], p.x[2][0]};
     const Real initial = energy(p);
     Real longest = 0, largest_energy = 0;

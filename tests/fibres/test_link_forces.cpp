@@ -12,6 +12,7 @@
 #include "fibre_test_support.hpp"
 #include "fibres/fibre_statistics.hpp"
 #include "fibres/link_forces.hpp"
+#include "link_chain_support.hpp"
 #include "time/time_step.hpp"
 
 namespace {
@@ -20,27 +21,14 @@ using ecc::AlignedVector;
 using ecc::Kind;
 using ecc::Particles;
 using ecc::Real;
+using ecc::testing::link_length;
+using ecc::testing::straight_chain;
 
-constexpr Real r0 = 0.002;                                 // the default link rest length [m]
-constexpr Real mortar_mass = 2065 * 0.004 * 0.004 * 0.004; // a 3D mortar particle [kg]
+constexpr Real r0 = ecc::testing::link_rest_length;
+constexpr Real mortar_mass = ecc::testing::mortar_particle_mass;
 
 Real axial_stiffness() {
-    return ecc::testing::fibre_parameters(3).axial_stiffness();
-}
-
-// A straight chain of n particles `spacing` apart along the unit vector `axis`, linked with
-// rest length r0.
-Particles chain(int n, Real spacing, const std::array<Real, 3>& axis, Real mass = mortar_mass) {
-    Particles p(3);
-    for (int k = 0; k < n; ++k) {
-        const std::array<Real, 3> x{0.01 + k * spacing * axis[0], 0.02 + k * spacing * axis[1],
-                                    0.03 + k * spacing * axis[2]};
-        const auto a = p.add(Kind::fibre, x, 2065, mass, 0);
-        if (k > 0) {
-            p.links.add(a - 1, a, r0);
-        }
-    }
-    return p;
+    return ecc::testing::default_axial_stiffness();
 }
 
 constexpr std::array<Real, 3> tilted_axis{1.0 / 3, 2.0 / 3, 2.0 / 3};
@@ -59,14 +47,6 @@ Accelerations link_accelerations(const Particles& p) {
     Accelerations a(p.size());
     ecc::add_link_accelerations<3>(p, axial_stiffness(), a.pointers());
     return a;
-}
-
-Real link_length(const Particles& p, const ecc::FibreLink& l) {
-    Real r2 = 0;
-    for (int d = 0; d < 3; ++d) {
-        r2 += (p.x[d][l.j] - p.x[d][l.i]) * (p.x[d][l.j] - p.x[d][l.i]);
-    }
-    return std::sqrt(r2);
 }
 
 // The largest distance of a particle from the chain's initial line (through the first
@@ -114,7 +94,7 @@ TEST(LinkForces, AStretchedLinkPullsItsEndsTogetherWithEqualAndOppositeForces) {
 }
 
 TEST(LinkForces, ACompressedOrBentChainFeelsNoForce) {
-    Particles compressed = chain(7, 0.9 * r0, tilted_axis);
+    Particles compressed = straight_chain(7, 0.9 * r0, tilted_axis);
     // A zigzag of links 0.95 r0 long.
     Particles bent(3);
     for (int k = 0; k < 7; ++k) {
@@ -135,7 +115,7 @@ TEST(LinkForces, ACompressedOrBentChainFeelsNoForce) {
 }
 
 TEST(LinkForces, AddsToTheAccelerationsAlreadyThere) {
-    Particles p = chain(2, 1.1 * r0, {1, 0, 0});
+    Particles p = straight_chain(2, 1.1 * r0, {1, 0, 0});
     Accelerations acc(2);
     acc.values[0] = {1.0, 2.0};
     acc.values[1] = {3.0, 4.0};
@@ -169,7 +149,7 @@ void expect_released_chain_stays_on_its_line(const std::array<Real, 3>& axis,
                                              Real allowed_deviation) {
     constexpr int n = 7;
     constexpr Real strain = 0.01;
-    Particles p = chain(n, (1 + strain) * r0, axis);
+    Particles p = straight_chain(n, (1 + strain) * r0, axis);
     const std::array<Real, 3> origin{p.x[0][0], p.x[1][0], p.x[2][0]};
 
     const Accelerations first = link_accelerations(p);
@@ -232,7 +212,7 @@ TEST(StretchedChain, AlongATiltedLineIsPulledTowardItsRestLengthAndStaysOnTheLin
 // underdamped tension-only chain would overshoot into slack and stop short of r0).
 TEST(StretchedChain, SettlesStraightAtItsRestLengthWhenDamped) {
     constexpr int n = 7;
-    Particles p = chain(n, 1.01 * r0, tilted_axis);
+    Particles p = straight_chain(n, 1.01 * r0, tilted_axis);
     const Real omega = std::sqrt(axial_stiffness() / (r0 * mortar_mass)); // sqrt(k / m)
     const Real gamma = 5 * omega; // above 2 omega_max = 4 omega
     const Real dt = 0.2 / omega;  // the fibre-link step
@@ -269,7 +249,7 @@ TEST(StretchedChain, SettlesStraightAtItsRestLengthWhenDamped) {
 // corrector of model.md section 6: predict to the half step with the rates at the start,
 // evaluate, then final = start + dt rate*.
 struct LinkOscillation {
-    Particles p = chain(2, 1.0 * r0, {1, 0, 0});
+    Particles p = straight_chain(2, 1.0 * r0, {1, 0, 0});
     Real dt;
     Real stiffness = axial_stiffness() / r0; // k = EA / r0 [N/m]
 
@@ -357,7 +337,7 @@ TEST(LinkOscillation, EnergyStaysBoundedOver1000PeriodsAtATenthOfTheFibreLinkSte
 }
 
 TEST(FibreLinkTimeStep, UsesTheLightestLinkedParticleAndTheShortestLink) {
-    Particles p = chain(3, r0, {1, 0, 0});
+    Particles p = straight_chain(3, r0, {1, 0, 0});
     p.mass[2] = 0.5 * mortar_mass;
     const std::array<Real, 3> loose{0, 0, 0};
     p.add(Kind::mortar, loose, 2065, 1e-6); // not linked: does not count
