@@ -55,6 +55,13 @@ if(ECC_SANITIZE)
                                                  -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(ecc_options INTERFACE -fsanitize=address,undefined)
 endif()
+# TSan sees the synchronisation inside oneTBB only if libtbb is instrumented too: the tsan
+# preset points TBB_DIR at the one scripts/build-tsan-tbb.sh builds. find_package ignores a
+# TBB_DIR without a TBBConfig.cmake and falls back to the system's, so refuse that one.
+if(ECC_SANITIZE_THREAD AND TBB_DIR MATCHES "^/usr/")
+    message(FATAL_ERROR "ECC_SANITIZE_THREAD needs a oneTBB built with -fsanitize=thread "
+                        "(run scripts/build-tsan-tbb.sh), not the system's in ${TBB_DIR}")
+endif()
 if(ECC_SANITIZE_THREAD)
     target_compile_options(ecc_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
     target_link_options(ecc_options INTERFACE -fsanitize=thread)
