@@ -24,15 +24,12 @@
 // Building writes only row a per particle (gather form): the rows do not depend on the
 // number of threads.
 #include <array>
-#include <cstdint>
 #include <type_traits>
-#include <vector>
 
 #include "boundary/boundary_particles.hpp"
 #include "boundary/wall_force.hpp"
 #include "core/aligned_vector.hpp"
 #include "neighbours/cell_grid.hpp"
-#include "particles/particles.hpp"
 #include "solver/pair_viscosity.hpp"
 #include "sph/pair_loop.hpp"
 
