@@ -45,27 +45,29 @@ TEST(ChannelFlows, CouetteInteriorShearRateIsTheImposedOne) {
 }
 
 // Cross-model flow between plates (mu_0 = 1000 mu_B), implicit viscosity with the pair form
-// (the explicit step needs ~1e6 steps at this resolution; tests/validation/
-// test_bingham_channel.cpp compares the two at H = 10 dx). The issue asks the plug
-// half-width within 10 % of tau_B/(rho g_x) and the profile within 5 % (L2) of the Bingham
-// solution; at H = 20 dx this run gives 23 % (3.83 mm against 5.00) and 11 % (the centre
-// 8 % slow: the wall friction drags the second row of particles four times as hard as the
-// missing fluid beyond the plate would, and the pair form's harmonic-mean viscosity lets the
-// yield zone shear too much), 7.5 % and 14 % at H = 40 dx. This asserts those figures do
-// not get worse (L2 below 15 %, plug within 30 %), the README lists the gap. Before the
-// case's wall, sound-speed and density-filter keys were set they were 105 % and 38 %.
-TEST(ChannelFlows, BinghamPlugAndProfileImplicit) {
+// (the explicit step's viscous limit, 0.1 h^2 rho / mu_0, is 1e-8 s here: 3e7 steps;
+// tests/validation/test_bingham_channel.cpp shows the two steady profiles agree to 6e-6 (L2)
+// at H = 10 dx, so this is the explicit answer too). The issue asks the plug half-width
+// within 10 % of tau_B/(rho g_x) and the profile within 5 % (L2) of the Bingham solution.
+// Both errors fall with the resolution, at about first order: the harmonic-mean pair
+// viscosity lets the pairs that straddle the yield surface shear like the yielded fluid, so
+// the plug's edge moves in by a fraction of the kernel support. Measured at H = 20 / 40 / 80
+// dx: plug 23.4 / 14.3 / 8.0 %, profile 11.3 / 7.4 / 2.9 % (L2). This runs H = 80 dx
+// (dx = 0.25 mm) over the shortest period the cell grid allows (2 mm, 3 (2h + skin); the
+// figures are the same to 4 digits over 4 mm): about 40 s of one core.
+TEST(ChannelFlows, BinghamPlugAndProfileImplicitAtEightyRows) {
     const test::TempDir dir;
-    const auto summary = run_case(
-        dir,
-        "--case bingham-poiseuille-2d --set viscosity_solver=implicit --set viscous_form=pair");
+    const auto summary =
+        run_case(dir, "--case bingham-poiseuille-2d --set viscosity_solver=implicit "
+                      "--set viscous_form=pair --set dx=0.00025 --set channel_length=0.002");
     ASSERT_EQ(summary["status"], "ok");
     const auto& indices = summary["indices"];
     EXPECT_EQ(indices["cg_failures"].get<double>(), 0);
-    EXPECT_LT(indices["profile_error_l2"].get<double>(), 0.15);
-    EXPECT_LT(indices["plug_half_width_error"].get<double>(), 0.30);
-    // The Cross law itself is 1.2 % (L2) off Bingham here: the gap is the discretisation's.
-    EXPECT_LT(indices["profile_error_l2_cross"].get<double>(), 0.15);
+    EXPECT_LT(indices["plug_half_width_error"].get<double>(), 0.10);
+    EXPECT_LT(indices["profile_error_l2"].get<double>(), 0.05);
+    // The Cross law itself is 1.2 % (L2) off Bingham: against its own exact profile, within
+    // the same 5 % (measured 3.7 %).
+    EXPECT_LT(indices["profile_error_l2_cross"].get<double>(), 0.05);
 }
 
 } // namespace
