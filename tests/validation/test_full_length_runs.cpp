@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cases/case_run_support.hpp"
+#include "engine_run_support.hpp"
 #include "io/atomic_file.hpp"
 
 namespace ecc {
@@ -20,25 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct FullRun {
-    std::string name;
-};
-
-void PrintTo(const FullRun& run, std::ostream* os) {
-    *os << run.name;
-}
-
-class FullLengthRun : public ::testing::TestWithParam<FullRun> {
-protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("ecc_full_run_" + std::to_string(::getpid()) + "_" + GetParam().name);
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    fs::path dir_;
-};
+class FullLengthRun : public ::testing::TestWithParam<std::string> {};
 
 double index(const nlohmann::json& summary, const std::string& name) {
     EXPECT_TRUE(summary["indices"].contains(name)) << name;
@@ -46,14 +28,14 @@ double index(const nlohmann::json& summary, const std::string& name) {
 }
 
 TEST_P(FullLengthRun, ReachesTheEndAndItsIndicesArePhysical) {
-    const std::string name = GetParam().name;
-    const fs::path out = dir_ / "run";
-    const test::EngineResult r = test::run_engine(
-        "--case " + name + " --set viscosity_solver=implicit --set viscous_form=pair --out " +
-            out.string(),
-        dir_);
-    ASSERT_EQ(r.status, 0) << r.err;
-    const nlohmann::json summary = test::read_json(out / "summary.json");
+    const std::string name = GetParam();
+    const test::TempDir dir;
+    const fs::path out = dir / "run";
+    const test::Command c = test::run_engine(
+        dir, "--case " + name + " --set viscosity_solver=implicit --set viscous_form=pair --out '" +
+                 out.string() + "'");
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    const nlohmann::json summary = test::read_summary(out);
     const fs::path records =
         fs::path(ECC_TESTS_DIR).parent_path() / "perf" / "validation" / (name + ".json");
     create_output_directory(records.parent_path());
@@ -87,10 +69,9 @@ TEST_P(FullLengthRun, ReachesTheEndAndItsIndicesArePhysical) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Validation, FullLengthRun,
-                         ::testing::Values(FullRun{"slump-mini-2d"}, FullRun{"slump-2d"},
-                                           FullRun{"vfunnel"}, FullRun{"ubox"}, FullRun{"beam"}),
-                         [](const ::testing::TestParamInfo<FullRun>& info) {
-                             std::string name = info.param.name;
+                         ::testing::Values("slump-mini-2d", "slump-2d", "vfunnel", "ubox", "beam"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string name = info.param;
                              std::replace(name.begin(), name.end(), '-', '_');
                              return name;
                          });

@@ -23,50 +23,24 @@
 //   then differ by 0.5 % at t = 0.3 s but 4.7 % at 0.5 s; at mu_0 = 100 mu_B, 3.5 % at
 //   0.5 s, closed to 2.5 % and 1.5 % by the implicit run at cfl 0.05 and 0.02.
 // Measured here: 0.118528 m explicit, 0.118534 m implicit (5e-5 apart; 1e-5 at t = 0.5 s).
-#include <cmath>
-#include <string>
-
 #include <gtest/gtest.h>
 
-#include "engine_run_support.hpp"
+#include "slump_agreement_support.hpp"
 
 namespace ecc {
 namespace {
 
-constexpr double cone_base_diameter = 0.1; // d0 of slump-mini-2d
-constexpr double end_time = 0.3;
-
-nlohmann::json run_slump(const test::TempDir& dir, const std::string& solver) {
-    const auto run = dir / solver;
-    const test::Command c = test::run_engine(
-        dir, fmt::format("--case slump-mini-2d --set dx=0.004 --set fibre_count=0"
-                         " --set cone_lift_clearance=0.001 --set density_filter_interval=0"
-                         " --set t_end={} --set viscous_form=pair --set viscosity_solver={}"
-                         " --threads 1 --out '{}'",
-                         end_time, solver, run.string()));
-    EXPECT_EQ(c.exit_status, 0) << c.err;
-    return test::read_summary(run);
-}
-
 TEST(SlumpAgreement, ImplicitAndExplicitFinalSpreadsAgree) {
     const test::TempDir dir;
-    const nlohmann::json explicit_run = run_slump(dir, "explicit");
-    const nlohmann::json implicit_run = run_slump(dir, "implicit");
-    for (const nlohmann::json* run : {&explicit_run, &implicit_run}) {
-        // "ok": no particle through a wall or out of the domain, no instability.
-        ASSERT_EQ((*run)["status"], "ok");
-        EXPECT_NEAR((*run)["simulated_time_s"].get<double>(), end_time, 1e-3);
-        // The cone collapsed: the base (92 mm at t = 0) is wider than d0 by more than 10 %
-        // (measured 18.5 %), so this compares a spread, not two cones at rest.
-        EXPECT_GT((*run)["indices"]["spread_m"].get<double>(), 1.1 * cone_base_diameter);
-    }
-    EXPECT_EQ(implicit_run["indices"]["cg_failures"].get<double>(), 0);
+    const double end_time = 0.3;
+    const test::SlumpPair runs =
+        test::run_slump_pair(dir, "--set cone_lift_clearance=0.001", end_time);
+    // The cone collapsed: the base (92 mm at t = 0) is wider than d0 by more than 10 %
+    // (measured 18.5 %), so this compares a spread, not two cones at rest.
+    test::expect_spreads_agree(runs, end_time, 1.1 * test::slump_mini_base_diameter);
     // The implicit step ran far beyond the explicit viscous limit (measured 50x fewer steps).
-    EXPECT_GT(explicit_run["steps"].get<double>(), 10 * implicit_run["steps"].get<double>());
-    const double spread_explicit = explicit_run["indices"]["spread_m"].get<double>();
-    const double spread_implicit = implicit_run["indices"]["spread_m"].get<double>();
-    EXPECT_LT(std::abs(spread_implicit / spread_explicit - 1), 0.02)
-        << "implicit " << spread_implicit << " m, explicit " << spread_explicit << " m";
+    EXPECT_GT(runs.explicit_run["steps"].get<double>(),
+              10 * runs.implicit_run["steps"].get<double>());
 }
 
 } // namespace
