@@ -5,8 +5,17 @@
 namespace ecc {
 
 ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefaults& fibres) {
+    // The implicit viscous step by default: the explicit one's viscous limit (model.md
+    // section 6, ~2e-7 s at mu_0 = 1000 mu_B) would take ~1e8 steps for a 12.5 s run. Its
+    // agreement tests: tests/validation/test_bingham_channel.cpp (explicit and implicit
+    // steady channel profiles 6e-6 apart), tests/verification/test_channel_flows.cpp (the
+    // implicit one within the Bingham targets at H = 80 dx) and the slump agreement tests
+    // (tests/slump_agreement_support.hpp: final spreads 5e-5 and 2e-4 apart).
+    SolverDefaults ecc_solver = solver;
+    ecc_solver.viscosity_solver = "implicit";
+    ecc_solver.viscous_form = "pair";
     ParameterSchema s;
-    add_solver_parameters(s, solver);
+    add_solver_parameters(s, ecc_solver);
     add_fibre_parameters(s, fibres);
     s.integer("seed", 1, "seed of the fibre draws", 0, 4294967295.0);
     add_flow_stop_parameters(s);

@@ -15,8 +15,9 @@
 
 namespace ecc {
 
-// The solver keys (defaults `solver`), the fibre keys (defaults `fibres`), seed (the fibre
-// draws), flow_stop_speed and flow_stop_duration.
+// The solver keys (defaults `solver`, with viscosity_solver = implicit and viscous_form =
+// pair), the fibre keys (defaults `fibres`), seed (the fibre draws), flow_stop_speed and
+// flow_stop_duration.
 ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefaults& fibres);
 
 // <part>_removal_time (s) and <part>_speed (m/s, 0: removed instantly) of a lid or gate.
