@@ -1,6 +1,6 @@
 // The channel-flow verification cases (cases/channel_flows.cpp), run as a user runs them:
-// the built-in case with its defaults (H = 20 dx, eight start-up decay times), its
-// summary's indices against the exact steady profiles.
+// the built-in case with its defaults (H = 20 dx, eight start-up decay times; the Cross-model
+// one at H = 80 dx), its summary's indices against the exact steady profiles.
 #include <cmath>
 
 #include <gtest/gtest.h>
