@@ -13,6 +13,25 @@ namespace {
 
 enum class Problem { none, not_finite, density, outside_domain, crossed_wall };
 
+// Whether r = x_a - x_k is behind boundary particle k (r . n_k < 0) and within its
+// footprint: |r . t| below the spacing on that side of t, for each tangent t.
+template <int D>
+bool behind_within_footprint(const BoundaryParticles& walls, ParticleIndex k,
+                             const std::array<Real, D>& r) {
+    Real psi = 0, xi1 = 0, xi2 = 0;
+    for (int d = 0; d < D; ++d) {
+        psi += r[d] * walls.normal[d][k];
+        xi1 += r[d] * walls.tangent1[d][k];
+        if constexpr (D == 3) {
+            xi2 += r[d] * walls.tangent2[d][k];
+        }
+    }
+    const auto within = [&](Real xi, int tangent) {
+        return std::abs(xi) < walls.spacing[spacing_slot(tangent, xi > 0)][k];
+    };
+    return psi < 0 && within(xi1, 0) && (D == 2 || within(xi2, 1));
+}
+
 template <int D>
 Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& limits,
                    const std::array<Real, D>& lower, const std::array<Real, D>& upper,
@@ -39,9 +58,9 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
     if (walls.size() == 0) {
         return Problem::none;
     }
-    // The nearest acting boundary particle within the support decides the side.
+    // The nearest acting boundary particle within the support decides.
     Real nearest = wall_grid.support() * wall_grid.support();
-    Real psi_of_nearest = 1;
+    bool behind_nearest = false;
     wall_grid.for_each_neighbour_range(
         wall_grid.cell_containing(position),
         [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
@@ -49,19 +68,19 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
                 if (walls.acting[k] == 0) {
                     continue;
                 }
-                Real r2 = 0, psi = 0;
+                std::array<Real, D> r;
+                Real r2 = 0;
                 for (int d = 0; d < D; ++d) {
-                    const Real r = position[d] - (walls.x[d][k] + shift[d]);
-                    r2 += r * r;
-                    psi += r * walls.normal[d][k];
+                    r[d] = position[d] - (walls.x[d][k] + shift[d]);
+                    r2 += r[d] * r[d];
                 }
                 if (r2 < nearest) {
                     nearest = r2;
-                    psi_of_nearest = psi;
+                    behind_nearest = behind_within_footprint<D>(walls, k, r);
                 }
             }
         });
-    return psi_of_nearest < 0 ? Problem::crossed_wall : Problem::none;
+    return behind_nearest ? Problem::crossed_wall : Problem::none;
 }
 
 } // namespace

@@ -24,8 +24,12 @@ struct StabilityLimits {
 };
 
 // The first problem found, scanning particles in index order (deterministic), or nothing.
-// `walls`/`wall_grid`: a particle whose nearest acting boundary particle within the grid's
-// support lies on the fluid side of it (psi < 0) has crossed that wall.
+// `walls`/`wall_grid`: a particle has crossed a wall if it is behind its nearest acting
+// boundary particle within the grid's support (psi < 0) and within that particle's
+// footprint, |xi| < D_b along each tangent (the spacing to the next boundary particle on
+// xi's side: where the wall force acts, model.md section 4). Past the end of a wall (the
+// rim of a lifted cone, the edge of a gate) a particle may be behind the last boundary
+// particle's plane without having crossed anything.
 template <int D>
 std::optional<Instability>
 check_stability(const Particles& fluid, const StabilityLimits& limits,

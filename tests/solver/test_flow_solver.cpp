@@ -163,6 +163,12 @@ TEST(StabilityCheck, NamesTheFirstBadParticle) {
     ASSERT_TRUE(problem);
     EXPECT_EQ(problem->reason, "particle crossed a wall");
     EXPECT_NE(problem->detail.find("-0.003"), std::string::npos) << problem->detail;
+
+    // Past the floor's end (x = 0.2), below its plane but beyond the last boundary
+    // particle's footprint (one spacing): flowed around the end, as under a lifted cone's
+    // rim, not through the wall.
+    p.x[0][find(2)] = 0.215;
+    EXPECT_FALSE(check());
 }
 
 } // namespace
