@@ -147,6 +147,24 @@ WallPoint<D, T> load_wall_point(const BoundaryParticles& walls, std::size_t firs
     return k;
 }
 
+// P(xi) of model.md section 4: the product of the tangential windows over k's tangents,
+// xi = (r - psi n_k).t with the spacing on xi's side, for r = x_a - x_k and psi = r.n_k.
+// Nonzero exactly within k's footprint (|xi| < D_b along each tangent).
+template <int D, class T>
+T tangential_factor(const std::array<T, D>& r, T psi, const WallPoint<D, T>& k) {
+    T window = T(1);
+    for (int j = 0; j < D - 1; ++j) {
+        T xi = T(0);
+        for (int d = 0; d < D; ++d) {
+            xi = xi + (r[d] - psi * k.normal[d]) * k.tangent[j][d];
+        }
+        const T spacing = simd::select(xi > T(0), k.spacing[spacing_slot(j, true)],
+                                       k.spacing[spacing_slot(j, false)]);
+        window = window * tangential_window(xi, spacing);
+    }
+    return window;
+}
+
 template <int D>
 class WallForceModel {
     static_assert(D == 2 || D == 3);
@@ -169,17 +187,7 @@ public:
         const auto dv = relative(a.velocity, k.velocity);
         const T psi = dot(r, k.normal);
         const T u_perp = dot(dv, k.normal);
-        T window = T(1);
-        for (int j = 0; j < D - 1; ++j) {
-            // xi = (r - psi n).t, with the spacing on xi's side.
-            T xi = T(0);
-            for (int d = 0; d < D; ++d) {
-                xi = xi + (r[d] - psi * k.normal[d]) * k.tangent[j][d];
-            }
-            const T spacing = simd::select(xi > T(0), k.spacing[spacing_slot(j, true)],
-                                           k.spacing[spacing_slot(j, false)]);
-            window = window * tangential_window(xi, spacing);
-        }
+        const T window = tangential_factor<D>(r, psi, k);
         const T q = psi * T(inv_support_);
         const auto in_range = psi > T(0) && q < T(1);
         const T safe_q = simd::select(in_range, q, T(0.5));

@@ -7,29 +7,25 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#include "boundary/wall_force.hpp"
+
 namespace ecc {
 
 namespace {
 
 enum class Problem { none, not_finite, density, outside_domain, crossed_wall };
 
-// Whether r = x_a - x_k is behind boundary particle k (r . n_k < 0) and within its
-// footprint: |r . t| below the spacing on that side of t, for each tangent t.
+// Whether r = x_a - x_k is behind boundary particle k (psi = r.n_k < 0) and within its
+// footprint, where the wall force's tangential factor P(xi) is nonzero.
 template <int D>
 bool behind_within_footprint(const BoundaryParticles& walls, ParticleIndex k,
                              const std::array<Real, D>& r) {
-    Real psi = 0, xi1 = 0, xi2 = 0;
+    const WallPoint<D, Real> point = load_wall_point<D, Real>(walls, k);
+    Real psi = 0;
     for (int d = 0; d < D; ++d) {
-        psi += r[d] * walls.normal[d][k];
-        xi1 += r[d] * walls.tangent1[d][k];
-        if constexpr (D == 3) {
-            xi2 += r[d] * walls.tangent2[d][k];
-        }
+        psi += r[d] * point.normal[d];
     }
-    const auto within = [&](Real xi, int tangent) {
-        return std::abs(xi) < walls.spacing[spacing_slot(tangent, xi > 0)][k];
-    };
-    return psi < 0 && within(xi1, 0) && (D == 2 || within(xi2, 1));
+    return psi < 0 && tangential_factor<D>(r, psi, point) > 0;
 }
 
 template <int D>
