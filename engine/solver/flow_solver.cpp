@@ -134,13 +134,15 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                         std::visit(
                             [&](const auto& law) {
                                 gradient_pass<D, Kernel, C>(scene_.fluid, fields_, grid_,
-                                                            neighbours_, packed_, w, law);
+                                                            neighbours_, packed_, w, law,
+                                                            force_terms_);
                             },
                             rheology_);
                     }
                     ScopedPhase timed(phase_times_, Phase::force_pass);
                     force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, neighbours_, packed_,
-                                                scene_.walls, wall_grid_, w, models_, pair_rate_);
+                                                force_terms_, scene_.walls, wall_grid_, w, models_,
+                                                pair_rate_);
                 };
             };
             auto bind_viscous = [&]<KernelCorrection C>() {
@@ -219,6 +221,7 @@ void FlowSolver<D>::evaluate() {
     rebuild_neighbours_if_needed();
     pair_rate_.resize(scene_.fluid.size());
     packed_.pack(scene_.fluid);
+    force_terms_.resize(scene_.fluid.size());
     passes_();
     if (scene_.fibres && !scene_.fluid.links.empty() && !settings_.implicit_fibre_links) {
         ScopedPhase timed(phase_times_, Phase::link_forces);

@@ -23,6 +23,7 @@
 #include "solver/flow_scene.hpp"
 #include "solver/fluid_fields.hpp"
 #include "solver/force_pass.hpp"
+#include "solver/force_terms.hpp"
 #include "solver/solver_settings.hpp"
 #include "solver/stability_check.hpp"
 #include "solver/viscous_system.hpp"
@@ -81,6 +82,7 @@ public:
     const NeighbourList<D>& fluid_neighbours() const { return neighbours_; }
     // The fluid's packed neighbour rows of the last evaluation.
     const pair_loop::PackedNeighbours<D>& packed_neighbours() const { return packed_; }
+    const PackedForceTerms<D>& force_terms() const { return force_terms_; }
 
     // The first problem in the current state, if any (stability_check.hpp); with the
     // implicit viscous step also cg_max_failures solves that did not converge.
@@ -122,6 +124,7 @@ private:
     CellGrid<D> wall_grid_;
     NeighbourList<D> neighbours_;           // fluid-fluid pairs within support + skin
     pair_loop::PackedNeighbours<D> packed_; // the passes' neighbour fields, per evaluation
+    PackedForceTerms<D> force_terms_;       // pass 1's results for pass 2, per evaluation
     std::function<void()> passes_;          // the instantiation for the run's kernel and correction
     std::function<void(Real)> assemble_viscous_; // viscous_system_ for an interval
     ViscousSystem<D> viscous_system_;

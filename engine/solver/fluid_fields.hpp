@@ -26,16 +26,16 @@ struct FluidFields {
     std::array<AlignedVector<Real>*, D> v_start;
     std::array<AlignedVector<Real>*, D> x_start;
     // Pass 1 results: the Shepard sum S_a, the correction matrix L_a (row-major; only with
-    // the gradient correction), the viscous stress tau_a (xx, xy, [xz,] yy, [yz, zz]), the
-    // shear rate and the effective viscosity.
+    // the gradient correction), the shear rate and the effective viscosity. (The viscous
+    // stress, used only by pass 2 of the same evaluation, is in solver/force_terms.hpp.)
     AlignedVector<Real>& shepard;
     std::array<AlignedVector<Real>*, D * D> correction{};
-    std::array<AlignedVector<Real>*, stress_components> stress;
     AlignedVector<Real>& shear_rate;
     AlignedVector<Real>& mu_eff;
 };
 
-// Index of tau_ij in FluidFields::stress (i <= j or i > j alike).
+// Index of tau_ij among the stress_components of the symmetric stress (i <= j or i > j
+// alike): xx, xy, [xz,] yy, [yz, zz].
 template <int D>
 constexpr int stress_index(int i, int j) {
     if (i > j) {
@@ -61,9 +61,6 @@ FluidFields<D>::FluidFields(Particles& p, bool with_correction_matrix)
     }
     for (int k = 0; with_correction_matrix && k < D * D; ++k) {
         correction[k] = &p.add_real_field("correction_" + std::to_string(k));
-    }
-    for (int k = 0; k < stress_components; ++k) {
-        stress[k] = &p.add_real_field("stress_" + std::to_string(k));
     }
 }
 

@@ -16,6 +16,8 @@
 // eps = 0.5 such a particle then moved against its own velocity relative to its neighbours,
 // which turns a stretched fibre link into a growing mode (the U-box's 35-100 m/s spikes).
 // Boundary particles act only through f_wall (repulsion and friction, boundary/wall_force).
+// A neighbour's P_b/rho_b^2, tau_b/rho_b^2 and mu_eff,b come from its row of the pass-2
+// terms that pass 1 wrote (solver/force_terms.hpp).
 //
 // Kernel correction: with `shepard` every gradient is grad_a W / S_a, with `none` it is
 // grad_a W; both are one factor per particle, applied after the sums. With `gradient`
@@ -35,6 +37,7 @@
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
 #include "solver/fluid_fields.hpp"
+#include "solver/force_terms.hpp"
 #include "solver/pair_viscosity.hpp"
 #include "solver/solver_settings.hpp"
 #include "sph/artificial_viscosity.hpp"
@@ -83,15 +86,15 @@ struct ForceSums {
 template <int D, class Kernel, KernelCorrection Correction, ViscousTerm Viscous>
 void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 const NeighbourList<D>& neighbours, const pair_loop::PackedNeighbours<D>& packed,
-                const BoundaryParticles& walls, const CellGrid<D>& wall_grid, const Kernel& w,
-                const ForceModels<D>& m, AlignedVector<Real>& pair_rate) {
+                const PackedForceTerms<D>& terms, const BoundaryParticles& walls,
+                const CellGrid<D>& wall_grid, const Kernel& w, const ForceModels<D>& m,
+                AlignedVector<Real>& pair_rate) {
     using pair_loop::Batch;
     using pair_loop::load;
     using pair_loop::total;
     constexpr bool matrix_correction = Correction == KernelCorrection::gradient;
     // The share of the pair terms on the a side (the rest goes with L_b on the b side).
     constexpr Real a_share = matrix_correction ? 0.5 : 1.0;
-    constexpr int nt = FluidFields<D>::stress_components;
     constexpr bool stress_divergence = Viscous == ViscousTerm::stress_divergence;
     const Real support2 = w.support_radius() * w.support_radius();
     const Real eta2 = 0.0025 * support2; // 0.01 h^2
@@ -103,10 +106,10 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             va[d] = p.v[d][a];
         }
         const Real rho_a = p.rho[a];
-        const Real mu_a = f.mu_eff[a];
+        const auto own = load_force_terms<Real>(terms, a);
         const Real c_a = m.eos.sound_speed(rho_a);
         const Real tensile_a =
-            m.tensile_weight * TensileCorrection::particle_coefficient(p.p[a], rho_a);
+            m.tensile_weight * TensileCorrection::coefficient_of_pressure_term(own.pressure_term);
 
         detail::ForceSums<D, Batch> batch_sums;
         detail::ForceSums<D, Real> scalar_sums;
@@ -116,6 +119,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             std::array<T, D> r, dv;
             T r2(0), v_dot_r(0);
             const auto nb = pair_loop::load_fields<T>(packed, b);
+            const auto tb = load_force_terms<T>(terms, b);
             for (int d = 0; d < D; ++d) {
                 r[d] = T(xa[d] - shift[d]) - nb.x[d];
                 dv[d] = nb.v[d] - T(va[d]);
@@ -127,14 +131,13 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             const T factor = w.gradient_factor(distance);
             const T mass = nb.mass;
             const T rho_b = nb.rho;
-            const T p_b = load<T>(p.p, b);
-            const T inv_rho2_b = T(1) / (rho_b * rho_b);
 
             const T pi =
                 m.viscosity.pi(v_dot_r, r2, T(c_a), m.eos.sound_speed(rho_b), T(rho_a), rho_b);
             const T tensile = m.tensile.pair_term(
                 kernel, T(tensile_a),
-                T(m.tensile_weight) * TensileCorrection::particle_coefficient(p_b, rho_b));
+                T(m.tensile_weight) *
+                    TensileCorrection::coefficient_of_pressure_term(tb.pressure_term));
             const T pair_term = pi + tensile;
 
             std::array<T, D> g, gb;
@@ -151,24 +154,18 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             } else {
                 gb = g;
             }
-            const T pressure_b = p_b * inv_rho2_b + T(1 - a_share) * pair_term;
-            std::array<T, nt> tau_b;
-            if constexpr (stress_divergence) {
-                for (int k = 0; k < nt; ++k) {
-                    tau_b[k] = load<T>(*f.stress[k], b) * inv_rho2_b;
-                }
-            }
+            const T pressure_b = tb.pressure_term + T(1 - a_share) * pair_term;
             const T xsph_weight = mass / (T(0.5) * (T(rho_a) + rho_b)) * kernel;
             T pair_viscous(0);
             if constexpr (Viscous == ViscousTerm::pair) {
-                pair_viscous = mass * pair_viscous_coupling(T(mu_a), load<T>(f.mu_eff, b), T(rho_a),
+                pair_viscous = mass * pair_viscous_coupling(T(own.mu_eff), tb.mu_eff, T(rho_a),
                                                             rho_b, factor, r2, eta2);
             }
             for (int i = 0; i < D; ++i) {
                 T viscous_b(0);
                 if constexpr (stress_divergence) {
                     for (int j = 0; j < D; ++j) {
-                        viscous_b = viscous_b + tau_b[stress_index<D>(i, j)] * gb[j];
+                        viscous_b = viscous_b + tb.stress_term[stress_index<D>(i, j)] * gb[j];
                     }
                 }
                 if constexpr (Viscous == ViscousTerm::pair) {
@@ -211,7 +208,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             Matrix tau_a;
             for (int i = 0; i < D; ++i) {
                 for (int j = 0; j < D; ++j) {
-                    tau_a(i, j) = (*f.stress[stress_index<D>(i, j)])[a] / (rho_a * rho_a);
+                    tau_a(i, j) = own.stress_term[stress_index<D>(i, j)];
                 }
             }
             viscous = tau_a * corrected;
@@ -220,8 +217,8 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 viscous(i) = total(batch_sums.pair_viscous[i]) + scalar_sums.pair_viscous[i];
             }
         }
-        const Real pressure_a = p.p[a] / (rho_a * rho_a);
-        Vector acceleration = -pressure_a * corrected + viscous - a_share * (l * pair_sum) + b_side;
+        Vector acceleration =
+            -own.pressure_term * corrected + viscous - a_share * (l * pair_sum) + b_side;
 
         // Walls: the boundary particles of the same cells (same grid geometry).
         WallForceTarget<D> target;

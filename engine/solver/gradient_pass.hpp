@@ -8,7 +8,8 @@
 // with V_b = m_b/rho_b and grad_a W~ = L_a grad_a W, L_a = I/S_a (shepard), M_a^-1
 // (gradient; symmetrised, I where ill-conditioned) or I (none). L_a is the same for every
 // b, so the raw sums are gathered and L_a applied once per particle. Then the shear rate,
-// mu_eff from the rheology law, and the viscous stress tau = mu_eff E (model.md section 2).
+// mu_eff from the rheology law, and the viscous stress tau = mu_eff E (model.md section 2),
+// which goes with P_a/rho_a^2 into a's row of the pass-2 terms (solver/force_terms.hpp).
 #include <array>
 #include <cmath>
 
@@ -17,6 +18,7 @@
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
 #include "solver/fluid_fields.hpp"
+#include "solver/force_terms.hpp"
 #include "solver/solver_settings.hpp"
 #include "sph/pair_loop.hpp"
 #include "sph/rheology.hpp"
@@ -30,7 +32,10 @@ struct GradientSums {
     T shepard = T(0);
     std::array<std::array<T, D>, D> moment{};   // M_ij
     std::array<std::array<T, D>, D> velocity{}; // sum V_b (v_b - v_a)_i g_j
-    std::array<std::array<T, D>, D> mass{};     // sum m_b (v_b - v_a)_i g_j
+    // Continuity: with the gradient correction the matrix sum m_b (v_b - v_a)_i g_j, which
+    // L_a contracts; with a scalar L_a (shepard, none) only its trace is needed.
+    std::array<std::array<T, D>, D> mass{};
+    T mass_trace = T(0); // sum m_b (v_b - v_a) . g
     GradientSums() {
         for (auto* m : {&moment, &velocity, &mass}) {
             for (auto& row : *m) {
@@ -71,7 +76,7 @@ Eigen::Matrix<Real, D, D> correction_matrix(KernelCorrection c, Real shepard,
 template <int D, class Kernel, KernelCorrection Correction, class Law>
 void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                    const NeighbourList<D>& neighbours, const pair_loop::PackedNeighbours<D>& packed,
-                   const Kernel& w, const Law& law) {
+                   const Kernel& w, const Law& law, PackedForceTerms<D>& terms) {
     using pair_loop::load;
     using pair_loop::total;
     constexpr bool with_moment = Correction == KernelCorrection::gradient;
@@ -106,21 +111,26 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 const T dv = nb.v[i] - T(va[i]);
                 for (int j = 0; j < D; ++j) {
                     s.velocity[i][j] = s.velocity[i][j] + volume * dv * g[j];
-                    s.mass[i][j] = s.mass[i][j] + mass * dv * g[j];
                     if constexpr (with_moment) {
+                        s.mass[i][j] = s.mass[i][j] + mass * dv * g[j];
                         s.moment[i][j] = s.moment[i][j] - volume * g[i] * r[j];
                     }
+                }
+                if constexpr (!with_moment) {
+                    s.mass_trace = s.mass_trace + mass * dv * g[i];
                 }
             }
         });
 
         using Matrix = Eigen::Matrix<Real, D, D>;
-        Matrix moment, velocity, mass;
+        Matrix moment = Matrix::Zero(), velocity, mass = Matrix::Zero();
         for (int i = 0; i < D; ++i) {
             for (int j = 0; j < D; ++j) {
-                moment(i, j) = total(batch_sums.moment[i][j]) + scalar_sums.moment[i][j];
                 velocity(i, j) = total(batch_sums.velocity[i][j]) + scalar_sums.velocity[i][j];
-                mass(i, j) = total(batch_sums.mass[i][j]) + scalar_sums.mass[i][j];
+                if constexpr (with_moment) {
+                    moment(i, j) = total(batch_sums.moment[i][j]) + scalar_sums.moment[i][j];
+                    mass(i, j) = total(batch_sums.mass[i][j]) + scalar_sums.mass[i][j];
+                }
             }
         }
         const Real shepard = total(batch_sums.shepard) + scalar_sums.shepard;
@@ -134,7 +144,11 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             }
         }
         // v_ab = -(v_b - v_a): d rho/dt = -sum_ij L_ij sum_b m_b (v_b - v_a)_i g_j.
-        f.drho[a] = -(l.array() * mass.array()).sum();
+        if constexpr (with_moment) {
+            f.drho[a] = -(l.array() * mass.array()).sum();
+        } else { // L_a = l_00 I
+            f.drho[a] = -l(0, 0) * (total(batch_sums.mass_trace) + scalar_sums.mass_trace);
+        }
 
         VelocityGradient<D> grad;
         for (int i = 0; i < D; ++i) {
@@ -146,11 +160,14 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         const Real mu = law.mu_eff(gdot);
         f.shear_rate[a] = gdot;
         f.mu_eff[a] = mu;
+        const Real inv_rho2 = 1 / (p.rho[a] * p.rho[a]);
+        std::array<Real, PackedForceTerms<D>::stress_components> tau;
         for (int i = 0; i < D; ++i) {
             for (int j = i; j < D; ++j) {
-                (*f.stress[stress_index<D>(i, j)])[a] = mu * (gradient(i, j) + gradient(j, i));
+                tau[stress_index<D>(i, j)] = mu * (gradient(i, j) + gradient(j, i)) * inv_rho2;
             }
         }
+        terms.write(a, p.p[a] * inv_rho2, tau, mu);
     });
 }
 

@@ -36,10 +36,17 @@ public:
 
     // R_a, in the units of P/rho^2 [m^5/(kg s^2)].
     static Real particle_coefficient(Real pressure, Real rho) {
-        return particle_coefficient_of(pressure, rho);
+        return coefficient_of_pressure_term(pressure / (rho * rho));
     }
     static simd::RealBatch particle_coefficient(simd::RealBatch pressure, simd::RealBatch rho) {
-        return particle_coefficient_of(pressure, rho);
+        return coefficient_of_pressure_term(pressure / (rho * rho));
+    }
+    // R_a from the pressure term P_a/rho_a^2 (which has P_a's sign), as pass 2 has it.
+    static Real coefficient_of_pressure_term(Real pressure_term) {
+        return coefficient_of(pressure_term);
+    }
+    static simd::RealBatch coefficient_of_pressure_term(simd::RealBatch pressure_term) {
+        return coefficient_of(pressure_term);
     }
 
     // (R_a + R_b) (W_ab / W(dx))^4 with W_ab the plain kernel value of the pair.
@@ -51,10 +58,10 @@ public:
 
 private:
     template <class T>
-    static T particle_coefficient_of(T pressure, T rho) {
-        const T coefficient = simd::select(pressure > T(0), T(positive_pressure_coefficient),
+    static T coefficient_of(T pressure_term) {
+        const T coefficient = simd::select(pressure_term > T(0), T(positive_pressure_coefficient),
                                            T(-negative_pressure_coefficient));
-        return coefficient * pressure / (rho * rho);
+        return coefficient * pressure_term;
     }
 
     template <class T>

@@ -319,7 +319,8 @@ TEST(FlowSolver, StrainRatePassGivesTheImposedShearRate) {
         EXPECT_NEAR(solver.fields().shear_rate[a], gamma, 1e-5 * gamma);
         EXPECT_NEAR(solver.fields().mu_eff[a], cross.mu_eff(gamma), 1e-5 * cross.mu_eff(gamma));
         // tau_xy = mu_eff gamma; tau_xx = tau_yy = 0 (to the round-off of the gradient).
-        const Real tau_xy = (*solver.fields().stress[stress_index<2>(0, 1)])[a];
+        const Real tau_xy =
+            solver.force_terms().stress_over_rho2(a, stress_index<2>(0, 1)) * p.rho[a] * p.rho[a];
         EXPECT_NEAR(tau_xy, cross.mu_eff(gamma) * gamma, 1e-5 * cross.mu_eff(gamma) * gamma);
     }
     EXPECT_GT(interior, 100);
