@@ -55,12 +55,25 @@ struct WallForceParameters {
     DepthRamp depth;
 };
 
-// The tangential window P(xi) = 1/2 (1 + cos(pi |xi|/Db)) for |xi| < Db, else 0.
+// cos(theta) for 0 <= theta <= pi/2 from its Taylor series through theta^20 (the next
+// term is below 2e-17 there): no range reduction, which the window below does not need.
+template <class T>
+T cosine_to_half_pi(T theta) {
+    const T t2 = theta * theta;
+    T sum(1);
+    for (int n = 20; n >= 2; n -= 2) { // Horner: 1 - t2/(1 2) (1 - t2/(3 4) (1 - ...))
+        sum = T(1) - t2 * sum * T(1.0 / ((n - 1) * n));
+    }
+    return sum;
+}
+
+// The tangential window P(xi) = 1/2 (1 + cos(pi |xi|/Db)) = cos^2(pi |xi|/(2 Db)) for
+// |xi| < Db, else 0.
 template <class T>
 T tangential_window(T xi, T spacing) {
     const T ratio = xsimd::abs(xi) / spacing;
-    return simd::select(ratio < T(1), T(0.5) * (T(1) + xsimd::cos(T(std::numbers::pi) * ratio)),
-                        T(0));
+    const T c = cosine_to_half_pi(T(0.5 * std::numbers::pi) * xsimd::min(ratio, T(1)));
+    return simd::select(ratio < T(1), c * c, T(0));
 }
 
 // A: 0.01 c_a^2/(beta^2 h) when approaching or at rest (u_perp <= 0),
@@ -228,14 +241,19 @@ public:
         return result;
     }
 
+    // One boundary particle k, or a batch of them from `first`: those that cannot reach a
+    // (most candidates of the cells) skip the arithmetic, their contribution being
+    // exactly zero.
     template <class Kernel>
     std::array<Real, D> acceleration(const Kernel& kernel, const WallForceTarget<D>& a,
                                      const BoundaryParticles& walls, std::size_t k) const {
-        return acceleration(kernel, a, load_wall_point<D, Real>(walls, k));
+        const auto point = load_wall_point<D, Real>(walls, k);
+        if (!may_reach(a, point)) {
+            return {};
+        }
+        return acceleration(kernel, a, point);
     }
 
-    // A batch none of whose boundary particles can reach a (most candidates of the cells)
-    // skips the arithmetic: its contribution is exactly zero.
     template <class Kernel>
     std::array<simd::RealBatch, D>
     acceleration_batch(const Kernel& kernel, const WallForceTarget<D>& a,

@@ -119,6 +119,18 @@ TEST(WallForceWindow, IsOneAtTheParticleZeroBeyondTheSpacingAndContinuous) {
     }
 }
 
+TEST(WallForceWindow, ItsCosineIsTheLibrarysToRoundOff) {
+    // cosine_to_half_pi's series against std::cos over [0, pi/2], and the window against
+    // model.md's 1/2 (1 + cos(pi |xi|/Db)): a few ulp of 1.
+    for (int i = 0; i <= 1000; ++i) {
+        const Real theta = 0.5 * std::numbers::pi * i / 1000;
+        EXPECT_NEAR(cosine_to_half_pi(theta), std::cos(theta), 4e-16) << theta;
+        const Real xi = dx * i / 1000;
+        const Real window = i < 1000 ? 0.5 * (1 + std::cos(std::numbers::pi * xi / dx)) : 0;
+        EXPECT_NEAR(tangential_window(xi, dx), window, 4e-16) << xi;
+    }
+}
+
 TEST(WallForceWindow, TwoNeighboursPartitionUnity) {
     // A particle between boundary particles at 0 and Db: P(xi) + P(xi - Db) = 1.
     for (Real db : {0.002, 0.004, 0.0013}) {
