@@ -12,8 +12,6 @@ namespace ecc {
 
 template <int D>
 struct FluidFields {
-    static constexpr int stress_components = D * (D + 1) / 2; // symmetric tau
-
     // The correction matrix L_a is stored only when the gradient correction needs it.
     FluidFields(Particles& p, bool with_correction_matrix);
 
@@ -33,19 +31,6 @@ struct FluidFields {
     AlignedVector<Real>& shear_rate;
     AlignedVector<Real>& mu_eff;
 };
-
-// Index of tau_ij among the stress_components of the symmetric stress (i <= j or i > j
-// alike): xx, xy, [xz,] yy, [yz, zz].
-template <int D>
-constexpr int stress_index(int i, int j) {
-    if (i > j) {
-        const int t = i;
-        i = j;
-        j = t;
-    }
-    // Row-major upper triangle: (0,0) (0,1) [(0,2)] (1,1) [(1,2) (2,2)].
-    return i * D - i * (i - 1) / 2 + (j - i);
-}
 
 template <int D>
 FluidFields<D>::FluidFields(Particles& p, bool with_correction_matrix)

@@ -1,7 +1,7 @@
 #pragma once
 // What pass 2 (solver/force_pass.hpp) reads of a neighbour b besides its position,
 // velocity, density and mass (pair_loop::PackedNeighbours): P_b/rho_b^2, the viscous
-// stress tau_b/rho_b^2 (FluidFields' component order, stress_index) and mu_eff,b, in one
+// stress tau_b/rho_b^2 (components in stress_index's order) and mu_eff,b, in one
 // cache line per particle. Pass 1 (solver/gradient_pass.hpp) writes a particle's row when
 // it has its stress; pass 2 reads a batch of eight neighbours' rows with eight loads and a
 // register transpose (simd::load_transposed) instead of a gather for each column. The
@@ -16,6 +16,19 @@
 #include "sph/pair_loop.hpp"
 
 namespace ecc {
+
+// Index of tau_ij among the stress_components of the symmetric stress (i <= j or i > j
+// alike): xx, xy, [xz,] yy, [yz, zz].
+template <int D>
+constexpr int stress_index(int i, int j) {
+    if (i > j) {
+        const int t = i;
+        i = j;
+        j = t;
+    }
+    // Row-major upper triangle: (0,0) (0,1) [(0,2)] (1,1) [(1,2) (2,2)].
+    return i * D - i * (i - 1) / 2 + (j - i);
+}
 
 template <int D>
 class PackedForceTerms {
