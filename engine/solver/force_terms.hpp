@@ -8,7 +8,6 @@
 // rows are rewritten every evaluation, so they are not particle fields (a re-sort does
 // not move them).
 #include <array>
-#include <type_traits>
 
 #include "core/aligned_vector.hpp"
 #include "core/real.hpp"
@@ -84,19 +83,11 @@ struct ForceTerms {
     }
 };
 
-template <class T, int D>
+// b a particle index (T = Real) or a pair_loop::Gathered batch (T = pair_loop::Batch).
+template <class T, int D, class Neighbour>
 [[gnu::always_inline]] inline ForceTerms<D, T> load_force_terms(const PackedForceTerms<D>& terms,
-                                                                ParticleIndex b) {
-    static_assert(std::is_same_v<T, Real>);
-    return ForceTerms<D, T>::from_columns(terms.row(b));
-}
-template <class T, int D>
-[[gnu::always_inline]] inline ForceTerms<D, T> load_force_terms(const PackedForceTerms<D>& terms,
-                                                                const pair_loop::Gathered& b) {
-    static_assert(std::is_same_v<T, pair_loop::Batch>);
-    pair_loop::Batch columns[PackedForceTerms<D>::width];
-    simd::load_transposed(terms.rows(), b.first, columns);
-    return ForceTerms<D, T>::from_columns(columns);
+                                                                const Neighbour& b) {
+    return pair_loop::load_row<ForceTerms<D, T>>(terms, b);
 }
 
 } // namespace ecc

@@ -111,19 +111,25 @@ struct NeighbourFields {
     }
 };
 
-template <class T, int D>
-[[gnu::always_inline]] inline NeighbourFields<D, T> load_fields(const PackedNeighbours<D>& packed,
-                                                                ParticleIndex b) {
-    static_assert(std::is_same_v<T, Real>);
-    return NeighbourFields<D, T>::from_columns(packed.row(b));
+// The fields of neighbour b from a set of rows of eight Reals (PackedNeighbours, the
+// force pass's PackedForceTerms): Fields::from_columns of b's row, or, for a batch, of
+// the eight rows transposed into columns.
+template <class Fields, class Rows>
+[[gnu::always_inline]] inline Fields load_row(const Rows& rows, ParticleIndex b) {
+    return Fields::from_columns(rows.row(b));
 }
-template <class T, int D>
+template <class Fields, class Rows>
+[[gnu::always_inline]] inline Fields load_row(const Rows& rows, const Gathered& b) {
+    static_assert(Rows::width == 8);
+    Batch columns[Rows::width];
+    simd::load_transposed(rows.rows(), b.first, columns);
+    return Fields::from_columns(columns);
+}
+
+template <class T, int D, class Neighbour>
 [[gnu::always_inline]] inline NeighbourFields<D, T> load_fields(const PackedNeighbours<D>& packed,
-                                                                const Gathered& b) {
-    static_assert(std::is_same_v<T, Batch>);
-    Batch columns[PackedNeighbours<D>::width];
-    simd::load_transposed(packed.rows(), b.first, columns);
-    return NeighbourFields<D, T>::from_columns(columns);
+                                                                const Neighbour& b) {
+    return load_row<NeighbourFields<D, T>>(packed, b);
 }
 
 // Sum of a scalar or of a batch's lanes.
