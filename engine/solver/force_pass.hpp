@@ -109,7 +109,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         const auto own = load_force_terms<Real>(terms, a);
         const Real c_a = m.eos.sound_speed(rho_a);
         const Real tensile_a =
-            m.tensile_weight * TensileCorrection::coefficient_of_pressure_term(own.pressure_term);
+            m.tensile_weight * TensileCorrection::particle_coefficient(own.pressure_term);
 
         detail::ForceSums<D, Batch> batch_sums;
         detail::ForceSums<D, Real> scalar_sums;
@@ -136,8 +136,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 m.viscosity.pi(v_dot_r, r2, T(c_a), m.eos.sound_speed(rho_b), T(rho_a), rho_b);
             const T tensile = m.tensile.pair_term(
                 kernel, T(tensile_a),
-                T(m.tensile_weight) *
-                    TensileCorrection::coefficient_of_pressure_term(tb.pressure_term));
+                T(m.tensile_weight) * TensileCorrection::particle_coefficient(tb.pressure_term));
             const T pair_term = pi + tensile;
 
             std::array<T, D> g, gb;

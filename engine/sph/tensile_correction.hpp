@@ -18,8 +18,9 @@ namespace ecc {
 // (SPHysics: "a non-normalized kernel"), not the Shepard-corrected one, and dx the initial
 // particle spacing. Monaghan (2000) gives eps = 0.2 for negative pressure with n = 4; the
 // 0.01 for positive pressure is SPHysics's per-particle version of his 0.01 (P_a/rho_a^2 +
-// P_b/rho_b^2) for pairs under compression. R_a is a particle property: compute it once per
-// particle (particle_coefficient) and pass R_a, R_b to the pair term.
+// P_b/rho_b^2) for pairs under compression. R_a is a particle property, a select and a
+// product of P_a/rho_a^2 (particle_coefficient), which the pass already has; pass R_a, R_b
+// to the pair term.
 class TensileCorrection {
 public:
     static constexpr int exponent = 4;
@@ -34,19 +35,13 @@ public:
         return TensileCorrection(w.value(dx));
     }
 
-    // R_a, in the units of P/rho^2 [m^5/(kg s^2)].
-    static Real particle_coefficient(Real pressure, Real rho) {
-        return coefficient_of_pressure_term(pressure / (rho * rho));
+    // R_a from the pressure term P_a/rho_a^2 (which has P_a's sign), in its units
+    // [m^5/(kg s^2)].
+    static Real particle_coefficient(Real pressure_term) {
+        return particle_coefficient_of(pressure_term);
     }
-    static simd::RealBatch particle_coefficient(simd::RealBatch pressure, simd::RealBatch rho) {
-        return coefficient_of_pressure_term(pressure / (rho * rho));
-    }
-    // R_a from the pressure term P_a/rho_a^2 (which has P_a's sign), as pass 2 has it.
-    static Real coefficient_of_pressure_term(Real pressure_term) {
-        return coefficient_of(pressure_term);
-    }
-    static simd::RealBatch coefficient_of_pressure_term(simd::RealBatch pressure_term) {
-        return coefficient_of(pressure_term);
+    static simd::RealBatch particle_coefficient(simd::RealBatch pressure_term) {
+        return particle_coefficient_of(pressure_term);
     }
 
     // (R_a + R_b) (W_ab / W(dx))^4 with W_ab the plain kernel value of the pair.
@@ -58,7 +53,7 @@ public:
 
 private:
     template <class T>
-    static T coefficient_of(T pressure_term) {
+    static T particle_coefficient_of(T pressure_term) {
         const T coefficient = simd::select(pressure_term > T(0), T(positive_pressure_coefficient),
                                            T(-negative_pressure_coefficient));
         return coefficient * pressure_term;

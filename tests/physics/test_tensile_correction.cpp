@@ -22,9 +22,9 @@ constexpr Real h = 1.3 * dx; // 2D smoothing length
 TEST(TensileCorrection, ParticleCoefficientsFollowThePressureSign) {
     // R_a = 0.2 |P|/rho^2 in tension, 0.01 P/rho^2 in compression, 0 at P = 0; never
     // negative, so the correction only ever repels. rho = 2000: rho^2 = 4e6.
-    EXPECT_NEAR(TensileCorrection::particle_coefficient(-100, 2000), 5e-6, 4 * eps * 5e-6);
-    EXPECT_NEAR(TensileCorrection::particle_coefficient(100, 2000), 2.5e-7, 4 * eps * 2.5e-7);
-    EXPECT_EQ(TensileCorrection::particle_coefficient(0, 2000), 0.0);
+    EXPECT_NEAR(TensileCorrection::particle_coefficient(-100 / 4e6), 5e-6, 4 * eps * 5e-6);
+    EXPECT_NEAR(TensileCorrection::particle_coefficient(100 / 4e6), 2.5e-7, 4 * eps * 2.5e-7);
+    EXPECT_EQ(TensileCorrection::particle_coefficient(0.0), 0.0);
 }
 
 TEST(TensileCorrection, PairTermIsTheFourthPowerOfTheKernelRatio) {
@@ -51,14 +51,14 @@ TEST(TensileCorrection, BatchEqualsScalar) {
         const Real s = static_cast<Real>(i) / (n - 1);
         pressure[i] = -2000 + 4000 * s; // tension to compression
         rho[i] = 2040 + 50 * s;
-        r_a[i] = TensileCorrection::particle_coefficient(pressure[i], rho[i]);
+        r_a[i] = TensileCorrection::particle_coefficient(pressure[i] / (rho[i] * rho[i]));
         w_ab[i] = w.value(2 * h * s);
         r_b[i] = 1e-6 * (1 - s);
     }
     // Same operations in the same order: 4 eps relative (FMA contraction of the scalar).
     for (std::size_t i = 0; i < n; i += simd::lanes) {
         const auto r = test::evaluate_batch(
-            [](auto p, auto d) { return TensileCorrection::particle_coefficient(p, d); }, i,
+            [](auto p, auto d) { return TensileCorrection::particle_coefficient(p / (d * d)); }, i,
             pressure, rho);
         const auto term = test::evaluate_batch(
             [&](auto wb, auto ra, auto rb) { return correction.pair_term(wb, ra, rb); }, i, w_ab,
