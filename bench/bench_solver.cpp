@@ -7,7 +7,8 @@
 //     step) with the Cross model;
 //   ParticleStep: time per particle-step at about 2e4, 2e5 and 2e6 particles (dp scaled).
 // Counters: particles, pairs within 2h, pair-evaluations/s (two passes count two),
-// bytes per particle of the fluid's arrays and of its neighbour list.
+// bytes per particle of the fluid's arrays, of its neighbour list and of its list of
+// boundary neighbours.
 #include <cmath>
 #include <memory>
 
@@ -77,6 +78,8 @@ void report(benchmark::State& state, const FlowSolver<3>& solver, double evaluat
     state.counters["bytes_per_particle"] = static_cast<double>(bytes_per_particle(solver));
     state.counters["neighbour_list_bytes_per_particle"] =
         static_cast<double>(solver.fluid_neighbours().entry_count() * sizeof(ParticleIndex)) / n;
+    state.counters["wall_list_bytes_per_particle"] =
+        static_cast<double>(solver.wall_neighbours().entry_count() * sizeof(ParticleIndex)) / n;
 }
 
 void BM_ForceEvaluation(benchmark::State& state) {

@@ -11,11 +11,12 @@
 // multiplied by the boundary particle's `acting` flag (0 once its part is removed).
 //
 // The pair functions are templates on T = Real (one boundary particle) or simd::RealBatch
-// (simd::lanes consecutive boundary particles), like the kernels: the two cannot disagree.
+// (simd::lanes boundary particles), like the kernels: the two cannot disagree. Beyond
+// reach() every term is exactly 0, so a loop over candidates needs no mask.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <type_traits>
 
 #include "boundary/boundary_particles.hpp"
 #include "core/real.hpp"
@@ -132,32 +133,25 @@ struct WallPoint {
     T acting;
 };
 
-// Loads boundary particle `first` (T = Real) or particles first .. first + simd::lanes - 1
-// (T = simd::RealBatch; they must exist).
-template <int D, class T>
-WallPoint<D, T> load_wall_point(const BoundaryParticles& walls, std::size_t first) {
-    auto load = [first](const AlignedVector<Real>& field) {
-        if constexpr (std::is_same_v<T, Real>) {
-            return field[first];
-        } else {
-            return T::load_unaligned(field.data() + first);
-        }
-    };
-    WallPoint<D, T> k;
+// Boundary particle k as one WallPoint (the wall loops read batches of them from packed
+// rows: boundary/packed_walls.hpp).
+template <int D>
+WallPoint<D, Real> wall_point(const BoundaryParticles& walls, std::size_t k) {
+    WallPoint<D, Real> point;
     for (int d = 0; d < D; ++d) {
-        k.position[d] = load(walls.x[d]);
-        k.velocity[d] = load(walls.v[d]);
-        k.normal[d] = load(walls.normal[d]);
-        k.tangent[0][d] = load(walls.tangent1[d]);
+        point.position[d] = walls.x[d][k];
+        point.velocity[d] = walls.v[d][k];
+        point.normal[d] = walls.normal[d][k];
+        point.tangent[0][d] = walls.tangent1[d][k];
         if constexpr (D == 3) {
-            k.tangent[1][d] = load(walls.tangent2[d]);
+            point.tangent[1][d] = walls.tangent2[d][k];
         }
     }
     for (int s = 0; s < 2 * (D - 1); ++s) {
-        k.spacing[s] = load(walls.spacing[s]);
+        point.spacing[s] = walls.spacing[s][k];
     }
-    k.acting = load(walls.acting);
-    return k;
+    point.acting = walls.acting[k];
+    return point;
 }
 
 // P(xi) of model.md section 4: the product of the tangential windows over k's tangents,
@@ -241,47 +235,24 @@ public:
         return result;
     }
 
-    // One boundary particle k, or a batch of them from `first`: those that cannot reach a
-    // (most candidates of the cells) skip the arithmetic, their contribution being
-    // exactly zero.
-    template <class Kernel>
-    std::array<Real, D> acceleration(const Kernel& kernel, const WallForceTarget<D>& a,
-                                     const BoundaryParticles& walls, std::size_t k) const {
-        const auto point = load_wall_point<D, Real>(walls, k);
-        if (!may_reach(a, point)) {
-            return {};
+    // The largest distance at which a boundary particle of `walls` acts: the repulsion
+    // needs psi < 2h and |xi_j| below its spacing, the friction r < 2h, so
+    // r^2 < (2h)^2 + the sum of k's squared spacings bounds both. The cut-off of the wall
+    // neighbour list (less its skin).
+    Real reach(const BoundaryParticles& walls) const {
+        Real footprint2 = 0;
+        for (std::size_t k = 0; k < walls.size(); ++k) {
+            Real sum = 0;
+            for (int s = 0; s < 2 * (D - 1); ++s) {
+                sum += walls.spacing[s][k] * walls.spacing[s][k];
+            }
+            footprint2 = std::max(footprint2, sum);
         }
-        return acceleration(kernel, a, point);
-    }
-
-    template <class Kernel>
-    std::array<simd::RealBatch, D>
-    acceleration_batch(const Kernel& kernel, const WallForceTarget<D>& a,
-                       const BoundaryParticles& walls, std::size_t first) const {
-        using T = simd::RealBatch;
-        const auto k = load_wall_point<D, T>(walls, first);
-        if (!xsimd::any(may_reach(a, k))) {
-            std::array<T, D> zero;
-            zero.fill(T(0));
-            return zero;
-        }
-        return acceleration(kernel, a, k);
+        const Real support = 2 * parameters_.smoothing_length;
+        return std::sqrt(support * support + footprint2);
     }
 
 private:
-    // False only where k's force on a is zero: the repulsion needs psi < 2h and every
-    // |xi_j| below its spacing, the friction r < 2h, so r^2 < (2h)^2 + the sum of the
-    // squared spacings bounds both.
-    template <class T>
-    auto may_reach(const WallForceTarget<D>& a, const WallPoint<D, T>& k) const {
-        const auto r = relative(a.position, k.position);
-        T reach2 = T(4 * parameters_.smoothing_length * parameters_.smoothing_length);
-        for (const T& s : k.spacing) {
-            reach2 = reach2 + s * s;
-        }
-        return dot(r, r) < reach2;
-    }
-
     template <class T>
     static std::array<T, D> relative(const std::array<Real, D>& of_a,
                                      const std::array<T, D>& of_k) {

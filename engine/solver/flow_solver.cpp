@@ -122,7 +122,8 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
       grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
             settings.neighbour_skin * 2 * settings.h, scene_.periodic),
       wall_grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
-                 settings.neighbour_skin * 2 * settings.h, scene_.periodic) {
+                 settings.neighbour_skin * 2 * settings.h, scene_.periodic),
+      wall_reach_(models_.wall.reach(scene_.walls)) {
     // The passes for this run's kernel, correction and viscous term, instantiated once.
     std::visit(
         [&](const auto& w) {
@@ -141,8 +142,8 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                     }
                     ScopedPhase timed(phase_times_, Phase::force_pass);
                     force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, neighbours_, packed_,
-                                                force_terms_, scene_.walls, wall_grid_, w, models_,
-                                                pair_rate_);
+                                                force_terms_, wall_neighbours_, packed_walls_, w,
+                                                models_, pair_rate_);
                 };
             };
             auto bind_viscous = [&]<KernelCorrection C>() {
@@ -166,8 +167,9 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                 break;
             }
             assemble_viscous_ = [this, w](Real interval) {
-                viscous_system_.assemble(packed_, fields_.mu_eff, grid_, neighbours_, scene_.walls,
-                                         wall_grid_, w, wall_friction_, interval);
+                viscous_system_.assemble(packed_, fields_.mu_eff, grid_, neighbours_,
+                                         wall_neighbours_, packed_walls_, w, wall_friction_,
+                                         interval);
             };
         },
         kernel_);
@@ -185,6 +187,15 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
 template <int D>
 void FlowSolver<D>::build_neighbour_lists() {
     neighbours_.build(grid_, grid_, grid_.support() + grid_.skin());
+    build_wall_neighbour_list();
+}
+
+// The wall force reaches a little past the support (WallForceModel::reach); the list keeps
+// what the cells around a particle hold within that reach (+ skin). Candidates beyond
+// the cells' edge (support + skin) stay out, as a walk over the cells leaves them out.
+template <int D>
+void FlowSolver<D>::build_wall_neighbour_list() {
+    wall_neighbours_.build(grid_, wall_grid_, wall_reach_ + wall_grid_.skin());
 }
 
 template <int D>
@@ -213,6 +224,7 @@ void FlowSolver<D>::rebuild_neighbours_if_needed() {
     }
     if (wall_grid_.needs_rebuild(scene_.walls)) {
         wall_grid_.build(scene_.walls);
+        build_wall_neighbour_list();
     }
 }
 
@@ -221,6 +233,7 @@ void FlowSolver<D>::evaluate() {
     rebuild_neighbours_if_needed();
     pair_rate_.resize(scene_.fluid.size());
     packed_.pack(scene_.fluid);
+    packed_walls_.pack(scene_.walls);
     force_terms_.resize(scene_.fluid.size());
     passes_();
     if (scene_.fibres && !scene_.fluid.links.empty() && !settings_.implicit_fibre_links) {

@@ -16,6 +16,7 @@
 #include <optional>
 #include <variant>
 
+#include "boundary/packed_walls.hpp"
 #include "core/phase_times.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "neighbours/neighbour_list.hpp"
@@ -75,11 +76,14 @@ public:
     const FluidFields<D>& fields() const { return fields_; }
     const SolverSettings& settings() const { return settings_; }
     const TaitEquationOfState& equation_of_state() const { return models_.eos; }
-    // The grids the fluid and boundary particles are sorted into.
+    // The grid the fluid particles are sorted into.
     const CellGrid<D>& fluid_grid() const { return grid_; }
-    const CellGrid<D>& wall_grid() const { return wall_grid_; }
     // The fluid's neighbour list (pairs within support + skin at the last build).
     const NeighbourList<D>& fluid_neighbours() const { return neighbours_; }
+    // The fluid's boundary neighbours (within the wall force's reach + skin) and the walls'
+    // packed rows of the last evaluation.
+    const NeighbourList<D>& wall_neighbours() const { return wall_neighbours_; }
+    const PackedWalls<D>& packed_walls() const { return packed_walls_; }
     // The fluid's packed neighbour rows of the last evaluation.
     const pair_loop::PackedNeighbours<D>& packed_neighbours() const { return packed_; }
     const PackedForceTerms<D>& force_terms() const { return force_terms_; }
@@ -98,7 +102,8 @@ public:
 private:
     using KernelVariant = std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>;
     void rebuild_neighbours_if_needed();
-    void build_neighbour_lists(); // from the grids' last builds
+    void build_neighbour_lists();     // from the grids' last builds
+    void build_wall_neighbour_list(); // from the grids' last builds
     void move_walls_to_time(Real t);
     TimeStep evaluation_time_step() const;
     void update_pressure();
@@ -122,7 +127,10 @@ private:
     WallForceModel<D> wall_friction_; // the implicit step's (force_pass's has nu_w = 0 then)
     CellGrid<D> grid_;
     CellGrid<D> wall_grid_;
+    Real wall_reach_;                       // WallForceModel::reach of the walls
     NeighbourList<D> neighbours_;           // fluid-fluid pairs within support + skin
+    NeighbourList<D> wall_neighbours_;      // fluid-wall pairs within wall_reach_ + skin
+    PackedWalls<D> packed_walls_;           // the walls' fields for the wall loops, per evaluation
     pair_loop::PackedNeighbours<D> packed_; // the passes' neighbour fields, per evaluation
     PackedForceTerms<D> force_terms_;       // pass 1's results for pass 2, per evaluation
     std::function<void()> passes_;          // the instantiation for the run's kernel and correction

@@ -15,7 +15,9 @@
 // particle's volume, model.md section 5, while they sit r0_f = dx/2 or closer apart): with
 // eps = 0.5 such a particle then moved against its own velocity relative to its neighbours,
 // which turns a stretched fibre link into a growing mode (the U-box's 35-100 m/s spikes).
-// Boundary particles act only through f_wall (repulsion and friction, boundary/wall_force).
+// Boundary particles act only through f_wall (repulsion and friction, boundary/wall_force),
+// summed over a's entries in the fluid-to-wall neighbour list, their fields read from
+// packed rows (boundary/packed_walls.hpp).
 // A neighbour's P_b/rho_b^2, tau_b/rho_b^2 and mu_eff,b come from its row of the pass-2
 // terms that pass 1 wrote (solver/force_terms.hpp).
 //
@@ -32,7 +34,7 @@
 
 #include <Eigen/Dense>
 
-#include "boundary/boundary_particles.hpp"
+#include "boundary/packed_walls.hpp"
 #include "boundary/wall_force.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
@@ -86,8 +88,8 @@ struct ForceSums {
 template <int D, class Kernel, KernelCorrection Correction, ViscousTerm Viscous>
 void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 const NeighbourList<D>& neighbours, const pair_loop::PackedNeighbours<D>& packed,
-                const PackedForceTerms<D>& terms, const BoundaryParticles& walls,
-                const CellGrid<D>& wall_grid, const Kernel& w, const ForceModels<D>& m,
+                const PackedForceTerms<D>& terms, const NeighbourList<D>& wall_neighbours,
+                const PackedWalls<D>& walls, const Kernel& w, const ForceModels<D>& m,
                 AlignedVector<Real>& pair_rate) {
     using pair_loop::Batch;
     using pair_loop::load;
@@ -99,7 +101,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
     const Real support2 = w.support_radius() * w.support_radius();
     const Real eta2 = 0.0025 * support2; // 0.01 h^2
 
-    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t) {
         std::array<Real, D> xa, va;
         for (int d = 0; d < D; ++d) {
             xa[d] = p.x[d][a];
@@ -219,31 +221,22 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         Vector acceleration =
             -own.pressure_term * corrected + viscous - a_share * (l * pair_sum) + b_side;
 
-        // Walls: the boundary particles of the same cells (same grid geometry).
+        // Walls: a's boundary neighbours (the wall list; exactly 0 from those beyond reach).
         WallForceTarget<D> target;
+        target.position = xa;
         target.velocity = va;
         target.sound_speed = c_a;
         target.volume = p.mass[a] / rho_a;
         std::array<Batch, D> wall_batch;
         wall_batch.fill(Batch(Real(0)));
         std::array<Real, D> wall_scalar{};
-        wall_grid.for_each_neighbour_range(
-            cell, [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
-                for (int d = 0; d < D; ++d) { // a as seen from the range's image of the walls
-                    target.position[d] = xa[d] - shift[d];
-                }
-                ParticleIndex k = begin;
-                for (; k + simd::lanes <= end; k += simd::lanes) {
-                    const auto push = m.wall.acceleration_batch(w, target, walls, k);
-                    for (int d = 0; d < D; ++d) {
-                        wall_batch[d] = wall_batch[d] + push[d];
-                    }
-                }
-                for (; k != end; ++k) {
-                    const auto push = m.wall.acceleration(w, target, walls, k);
-                    for (int d = 0; d < D; ++d) {
-                        wall_scalar[d] += push[d];
-                    }
+        pair_loop::for_each_neighbour(
+            wall_neighbours, a, [&](auto t, const auto& k, const auto& shift) {
+                using T = decltype(t);
+                const auto push = m.wall.acceleration(w, target, wall_image<D, T>(walls, k, shift));
+                auto& sum = pair_loop::sums_for<T>(wall_batch, wall_scalar);
+                for (int d = 0; d < D; ++d) {
+                    sum[d] = sum[d] + push[d];
                 }
             });
 

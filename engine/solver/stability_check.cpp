@@ -20,7 +20,7 @@ enum class Problem { none, not_finite, density, outside_domain, crossed_wall };
 template <int D>
 bool behind_within_footprint(const BoundaryParticles& walls, ParticleIndex k,
                              const std::array<Real, D>& r) {
-    const WallPoint<D, Real> point = load_wall_point<D, Real>(walls, k);
+    const WallPoint<D, Real> point = wall_point<D>(walls, k);
     Real psi = 0;
     for (int d = 0; d < D; ++d) {
         psi += r[d] * point.normal[d];

@@ -26,10 +26,11 @@
 #include <array>
 #include <type_traits>
 
-#include "boundary/boundary_particles.hpp"
+#include "boundary/packed_walls.hpp"
 #include "boundary/wall_force.hpp"
 #include "core/aligned_vector.hpp"
 #include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "solver/pair_viscosity.hpp"
 #include "sph/pair_loop.hpp"
 
@@ -40,14 +41,14 @@ class ViscousSystem {
 public:
     // Builds the matrix and the wall part of the right-hand side for the interval `tau`
     // at the state of the last evaluation: the fluid particles' packed rows (positions,
-    // densities, masses) and `mu_eff`, their grid and neighbour list, and the boundary
-    // particles with their grid and friction model. The rows refer to `neighbours`: they
-    // are valid until it is rebuilt (assemble again after).
+    // densities, masses) and `mu_eff`, their grid and neighbour list, their list of
+    // boundary neighbours, the boundary particles' packed rows and the friction model. The rows
+    // refer to `neighbours`: they are valid until it is rebuilt (assemble again after).
     template <class Kernel>
     void assemble(const pair_loop::PackedNeighbours<D>& packed, const AlignedVector<Real>& mu_eff,
                   const CellGrid<D>& grid, const NeighbourList<D>& neighbours,
-                  const BoundaryParticles& walls, const CellGrid<D>& wall_grid, const Kernel& w,
-                  const WallForceModel<D>& friction, Real tau);
+                  const NeighbourList<D>& wall_neighbours, const PackedWalls<D>& walls,
+                  const Kernel& w, const WallForceModel<D>& friction, Real tau);
 
     std::size_t size() const { return diagonal_.size(); }
     // y_d = (A x_d)_a, x interleaved (x_d of particle b at x[D b + d]).
@@ -84,8 +85,9 @@ template <int D>
 template <class Kernel>
 void ViscousSystem<D>::assemble(const pair_loop::PackedNeighbours<D>& packed,
                                 const AlignedVector<Real>& mu_eff, const CellGrid<D>& grid,
-                                const NeighbourList<D>& neighbours, const BoundaryParticles& walls,
-                                const CellGrid<D>& wall_grid, const Kernel& w,
+                                const NeighbourList<D>& neighbours,
+                                const NeighbourList<D>& wall_neighbours,
+                                const PackedWalls<D>& walls, const Kernel& w,
                                 const WallForceModel<D>& friction, Real tau) {
     using pair_loop::Batch;
     using pair_loop::load;
@@ -101,7 +103,7 @@ void ViscousSystem<D>::assemble(const pair_loop::PackedNeighbours<D>& packed,
         wall_rhs_[d].resize(n);
     }
 
-    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t cell) {
+    pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t) {
         const auto own = load_fields<Real>(packed, a);
         const std::array<Real, D>& xa = own.x;
         const Real mass_a = own.mass, rho_a = own.rho, mu_a = mu_eff[a];
@@ -134,35 +136,28 @@ void ViscousSystem<D>::assemble(const pair_loop::PackedNeighbours<D>& packed,
         });
         const Real weight_sum = pair_loop::total(batch_weight_sum) + scalar_weight_sum;
 
-        // The wall friction of the boundary particles in the same cells (force_pass's walk).
+        // The wall friction of a's boundary neighbours (force_pass's wall list).
         WallForceTarget<D> target;
+        target.position = xa;
         target.volume = mass_a / rho_a;
         Batch batch_drag(Real(0));
         std::array<Batch, D> batch_pull;
         batch_pull.fill(Batch(Real(0)));
         Real scalar_drag = 0;
         std::array<Real, D> scalar_pull{};
-        wall_grid.for_each_neighbour_range(
-            cell, [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
-                for (int d = 0; d < D; ++d) {
-                    target.position[d] = xa[d] - shift[d];
-                }
-                ParticleIndex k = begin;
-                for (; k + simd::lanes <= end; k += simd::lanes) {
-                    const auto wall = load_wall_point<D, Batch>(walls, k);
-                    const Batch drag = wall.acting * friction.friction(w, target, wall); // <= 0
-                    batch_drag = batch_drag + drag;
-                    for (int d = 0; d < D; ++d) {
-                        batch_pull[d] = batch_pull[d] + drag * wall.velocity[d];
-                    }
-                }
-                for (; k != end; ++k) {
-                    const auto wall = load_wall_point<D, Real>(walls, k);
-                    const Real drag = wall.acting * friction.friction(w, target, wall);
+        pair_loop::for_each_neighbour(
+            wall_neighbours, a, [&](auto t, const auto& k, const auto& shift) {
+                using T = decltype(t);
+                const auto wall = wall_image<D, T>(walls, k, shift);
+                const T drag = wall.acting * friction.friction(w, target, wall); // <= 0
+                auto& pull = pair_loop::sums_for<T>(batch_pull, scalar_pull);
+                if constexpr (std::is_same_v<T, Real>) {
                     scalar_drag += drag;
-                    for (int d = 0; d < D; ++d) {
-                        scalar_pull[d] += drag * wall.velocity[d];
-                    }
+                } else {
+                    batch_drag = batch_drag + drag;
+                }
+                for (int d = 0; d < D; ++d) {
+                    pull[d] = pull[d] + drag * wall.velocity[d];
                 }
             });
         const Real wall_scale = -tau * mass_a; // |c| = -c

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
+#include "boundary/packed_walls.hpp"
 #include "boundary/wall_force.hpp"
 #include "boundary/wall_sampling.hpp"
 #include "sph/kernels.hpp"
@@ -160,7 +162,7 @@ TEST_F(WallForce2d, SampledFloorGivesAUniformNormalForceAlongIt) {
         const auto a = target_2d(0.05 + dx * i / 20, psi);
         Real ax = 0, az = 0;
         for (std::size_t k = 0; k < walls.size(); ++k) {
-            const auto acc = model.acceleration(kernel, a, walls, k);
+            const auto acc = model.acceleration(kernel, a, wall_point<2>(walls, k));
             ax += acc[0];
             az += acc[1];
         }
@@ -186,7 +188,7 @@ TEST(WallForce3d, AlphaScalesTheSampledPlaneForce) {
         a.volume = dx * dx * dx;
         std::array<Real, 3> sum{};
         for (std::size_t k = 0; k < walls.size(); ++k) {
-            const auto acc = model.acceleration(kernel, a, walls, k);
+            const auto acc = model.acceleration(kernel, a, wall_point<3>(walls, k));
             for (int d = 0; d < 3; ++d) {
                 sum[d] += acc[d];
             }
@@ -258,10 +260,20 @@ TEST_F(WallForce2d, BatchMatchesScalar) {
     }
     walls.acting[3] = 0;
     const auto a = target_2d(0.0041, 0.0027, 0.05, -0.02);
-    for (std::size_t first = 0; first + simd::lanes <= walls.size(); first += simd::lanes) {
-        const auto batch = ramped.acceleration_batch(kernel, a, walls, first);
+    // Batches as a neighbour list gives them: scattered boundary particles, from their rows.
+    PackedWalls<2> packed;
+    packed.pack(walls);
+    std::vector<ParticleIndex> scattered(simd::lanes);
+    for (std::size_t first = 0; first < walls.size(); ++first) {
         for (std::size_t lane = 0; lane < simd::lanes; ++lane) {
-            const auto scalar = ramped.acceleration(kernel, a, walls, first + lane);
+            scattered[lane] = static_cast<ParticleIndex>((first + 3 * lane) % walls.size());
+        }
+        const auto batch = ramped.acceleration(
+            kernel, a,
+            load_wall_point<2, simd::RealBatch>(packed, pair_loop::Gathered{scattered.data()}));
+        for (std::size_t lane = 0; lane < simd::lanes; ++lane) {
+            const auto scalar =
+                ramped.acceleration(kernel, a, wall_point<2>(walls, scattered[lane]));
             for (int d = 0; d < 2; ++d) {
                 EXPECT_NEAR(batch[d].get(lane), scalar[d], 1e-12 * (1 + std::abs(scalar[d])));
             }

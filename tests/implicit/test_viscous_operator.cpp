@@ -116,7 +116,7 @@ void expect_symmetric_positive_definite(FlowScene<2> scene, const SolverSettings
     ViscousSystem<2> system;
     const Real tau = 1e-3;
     system.assemble(solver.packed_neighbours(), mu, solver.fluid_grid(), solver.fluid_neighbours(),
-                    solver.scene().walls, solver.wall_grid(), CubicSplineKernel<2>(s.h),
+                    solver.wall_neighbours(), solver.packed_walls(), CubicSplineKernel<2>(s.h),
                     friction_model(s), tau);
     ASSERT_GT(system.entries(), 10 * system.size());
     const Particles& p = solver.fluid();
@@ -171,7 +171,7 @@ TEST(ViscousSystem, MatchesTheExplicitPairFormAndWallFriction) {
     ViscousSystem<2> system;
     const Real tau = 1e-4;
     system.assemble(without.packed_neighbours(), without.fields().mu_eff, without.fluid_grid(),
-                    without.fluid_neighbours(), without.scene().walls, without.wall_grid(),
+                    without.fluid_neighbours(), without.wall_neighbours(), without.packed_walls(),
                     CubicSplineKernel<2>(implicit_settings.h), friction_model(implicit_settings),
                     tau);
     const Vectors v = {p.v[0], p.v[1]};
