@@ -66,10 +66,14 @@ const std::string short_3d = "--set dx=0.008 --set t_end=0.3 --set output_interv
 INSTANTIATE_TEST_SUITE_P(
     WorkabilityCases, CaseFlowTest,
     ::testing::Values(
-        // The spread grows once the cone has lifted 30 mm (slump-mini-2d: by 2 mm).
-        FlowRun{"slump-mini-2d", short_2d, "spread_m", 0.001},
+        // The spread grows by more than 1 mm once the cone has lifted. The mini cones first
+        // settle by about a spacing (the t = 0 spread is the lattice's extent), so they run
+        // 0.5 s (lifted 50 mm of their 60): at 0.3 s the mini cones' spread was still 1.4 mm
+        // (2D) and 0.5 mm (3D) below its t = 0 value.
+        FlowRun{"slump-mini-2d", "--set dx=0.004 --set t_end=0.5 --set output_interval=0.1",
+                "spread_m", 0.001},
         FlowRun{"slump-2d", short_2d, "spread_m", 0.001},
-        FlowRun{"slump-mini", "--set dx=0.004 --set t_end=0.3 --set output_interval=0.1",
+        FlowRun{"slump-mini", "--set dx=0.004 --set t_end=0.5 --set output_interval=0.1",
                 "spread_m", 0.001},
         FlowRun{"slump", short_3d, "spread_m", 0.001},
         // The rest only has to start: some material past the outlet, in chamber 2, in the
