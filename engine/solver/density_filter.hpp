@@ -21,25 +21,20 @@ void shepard_density_filter(Particles& p, const CellGrid<D>& grid,
             xa[d] = p.x[d][a];
         }
         pair_loop::Batch mass_batch(Real(0)), volume_batch(Real(0));
-        Real mass_scalar = 0, volume_scalar = 0;
-        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
-            using T = decltype(t);
-            T r2(0);
-            for (int d = 0; d < D; ++d) {
-                const T r = T(xa[d] - shift[d]) - load<T>(p.x[d], b);
-                r2 = r2 + r * r;
-            }
-            const T kernel = w.value(xsimd::sqrt(r2));
-            const T mass = load<T>(p.mass, b);
-            if constexpr (std::is_same_v<T, Real>) {
-                mass_scalar += mass * kernel;
-                volume_scalar += mass / load<T>(p.rho, b) * kernel;
-            } else {
+        pair_loop::for_each_neighbour(
+            neighbours, a, [&](const pair_loop::Gathered& b, const auto& shift) {
+                using T = pair_loop::Batch;
+                T r2(0);
+                for (int d = 0; d < D; ++d) {
+                    const T r = T(xa[d] - shift[d]) - load<T>(p.x[d], b);
+                    r2 = r2 + r * r;
+                }
+                const T kernel = w.value(xsimd::sqrt(r2));
+                const T mass = load<T>(p.mass, b);
                 mass_batch = mass_batch + mass * kernel;
                 volume_batch = volume_batch + mass / load<T>(p.rho, b) * kernel;
-            }
-        });
-        filtered[a] = (total(mass_batch) + mass_scalar) / (total(volume_batch) + volume_scalar);
+            });
+        filtered[a] = total(mass_batch) / total(volume_batch);
     });
     p.rho.swap(filtered);
 }

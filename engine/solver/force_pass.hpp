@@ -114,73 +114,74 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             m.tensile_weight * TensileCorrection::particle_coefficient(own.pressure_term);
 
         detail::ForceSums<D, Batch> batch_sums;
-        detail::ForceSums<D, Real> scalar_sums;
-        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
-            using T = decltype(t);
-            auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
-            std::array<T, D> r, dv;
-            T r2(0), v_dot_r(0);
-            const auto nb = pair_loop::load_fields<T>(packed, b);
-            const auto tb = load_force_terms<T>(terms, b);
-            for (int d = 0; d < D; ++d) {
-                r[d] = T(xa[d] - shift[d]) - nb.x[d];
-                dv[d] = nb.v[d] - T(va[d]);
-                r2 = r2 + r[d] * r[d];
-                v_dot_r = v_dot_r - dv[d] * r[d]; // v_ab . r_ab, v_ab = v_a - v_b
-            }
-            const T distance = xsimd::sqrt(r2);
-            const T kernel = w.value(distance);
-            const T factor = w.gradient_factor(distance);
-            const T mass = nb.mass;
-            const T rho_b = nb.rho;
-
-            const T pi =
-                m.viscosity.pi(v_dot_r, r2, T(c_a), m.eos.sound_speed(rho_b), T(rho_a), rho_b);
-            const T tensile = m.tensile.pair_term(
-                kernel, T(tensile_a),
-                T(m.tensile_weight) * TensileCorrection::particle_coefficient(tb.pressure_term));
-            const T pair_term = pi + tensile;
-
-            std::array<T, D> g, gb;
-            for (int d = 0; d < D; ++d) {
-                g[d] = factor * r[d];
-            }
-            if constexpr (matrix_correction) {
-                for (int i = 0; i < D; ++i) {
-                    gb[i] = T(0);
-                    for (int j = 0; j < D; ++j) {
-                        gb[i] = gb[i] + load<T>(*f.correction[i * D + j], b) * g[j];
-                    }
+        pair_loop::for_each_neighbour(
+            neighbours, a, [&](const pair_loop::Gathered& b, const auto& shift) {
+                using T = pair_loop::Batch;
+                auto& s = batch_sums;
+                std::array<T, D> r, dv;
+                T r2(0), v_dot_r(0);
+                const auto nb = pair_loop::load_fields<T>(packed, b);
+                const auto tb = load_force_terms<T>(terms, b);
+                for (int d = 0; d < D; ++d) {
+                    r[d] = T(xa[d] - shift[d]) - nb.x[d];
+                    dv[d] = nb.v[d] - T(va[d]);
+                    r2 = r2 + r[d] * r[d];
+                    v_dot_r = v_dot_r - dv[d] * r[d]; // v_ab . r_ab, v_ab = v_a - v_b
                 }
-            } else {
-                gb = g;
-            }
-            const T pressure_b = tb.pressure_term + T(1 - a_share) * pair_term;
-            const T xsph_weight = mass / (T(0.5) * (T(rho_a) + rho_b)) * kernel;
-            T pair_viscous(0);
-            if constexpr (Viscous == ViscousTerm::pair) {
-                pair_viscous = mass * pair_viscous_coupling(T(own.mu_eff), tb.mu_eff, T(rho_a),
-                                                            rho_b, factor, r2, eta2);
-            }
-            for (int i = 0; i < D; ++i) {
-                T viscous_b(0);
-                if constexpr (stress_divergence) {
-                    for (int j = 0; j < D; ++j) {
-                        viscous_b = viscous_b + tb.stress_term[stress_index<D>(i, j)] * gb[j];
-                    }
+                const T distance = xsimd::sqrt(r2);
+                const T kernel = w.value(distance);
+                const T factor = w.gradient_factor(distance);
+                const T mass = nb.mass;
+                const T rho_b = nb.rho;
+
+                const T pi =
+                    m.viscosity.pi(v_dot_r, r2, T(c_a), m.eos.sound_speed(rho_b), T(rho_a), rho_b);
+                const T tensile = m.tensile.pair_term(
+                    kernel, T(tensile_a),
+                    T(m.tensile_weight) *
+                        TensileCorrection::particle_coefficient(tb.pressure_term));
+                const T pair_term = pi + tensile;
+
+                std::array<T, D> g, gb;
+                for (int d = 0; d < D; ++d) {
+                    g[d] = factor * r[d];
                 }
+                if constexpr (matrix_correction) {
+                    for (int i = 0; i < D; ++i) {
+                        gb[i] = T(0);
+                        for (int j = 0; j < D; ++j) {
+                            gb[i] = gb[i] + load<T>(*f.correction[i * D + j], b) * g[j];
+                        }
+                    }
+                } else {
+                    gb = g;
+                }
+                const T pressure_b = tb.pressure_term + T(1 - a_share) * pair_term;
+                const T xsph_weight = mass / (T(0.5) * (T(rho_a) + rho_b)) * kernel;
+                T pair_viscous(0);
                 if constexpr (Viscous == ViscousTerm::pair) {
-                    s.pair_viscous[i] = s.pair_viscous[i] + pair_viscous * dv[i];
+                    pair_viscous = mass * pair_viscous_coupling(T(own.mu_eff), tb.mu_eff, T(rho_a),
+                                                                rho_b, factor, r2, eta2);
                 }
-                s.raw_gradient[i] = s.raw_gradient[i] + mass * g[i];
-                s.raw_pair_term[i] = s.raw_pair_term[i] + mass * pair_term * g[i];
-                s.b_side[i] = s.b_side[i] + mass * (viscous_b - pressure_b * gb[i]);
-                s.xsph[i] = s.xsph[i] + xsph_weight * dv[i];
-            }
-            s.pair_rate =
-                xsimd::max(s.pair_rate, simd::select(r2 < T(support2),
-                                                     m.viscosity.pair_rate(v_dot_r, r2), T(0)));
-        });
+                for (int i = 0; i < D; ++i) {
+                    T viscous_b(0);
+                    if constexpr (stress_divergence) {
+                        for (int j = 0; j < D; ++j) {
+                            viscous_b = viscous_b + tb.stress_term[stress_index<D>(i, j)] * gb[j];
+                        }
+                    }
+                    if constexpr (Viscous == ViscousTerm::pair) {
+                        s.pair_viscous[i] = s.pair_viscous[i] + pair_viscous * dv[i];
+                    }
+                    s.raw_gradient[i] = s.raw_gradient[i] + mass * g[i];
+                    s.raw_pair_term[i] = s.raw_pair_term[i] + mass * pair_term * g[i];
+                    s.b_side[i] = s.b_side[i] + mass * (viscous_b - pressure_b * gb[i]);
+                    s.xsph[i] = s.xsph[i] + xsph_weight * dv[i];
+                }
+                s.pair_rate =
+                    xsimd::max(s.pair_rate, simd::select(r2 < T(support2),
+                                                         m.viscosity.pair_rate(v_dot_r, r2), T(0)));
+            });
 
         // The a-side correction: L_a, or the scalar 1/S_a (shepard) or 1 (none).
         using Vector = Eigen::Matrix<Real, D, 1>;
@@ -195,9 +196,9 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         }
         Vector gradient_sum, pair_sum, b_side;
         for (int i = 0; i < D; ++i) {
-            gradient_sum(i) = total(batch_sums.raw_gradient[i]) + scalar_sums.raw_gradient[i];
-            pair_sum(i) = total(batch_sums.raw_pair_term[i]) + scalar_sums.raw_pair_term[i];
-            b_side(i) = total(batch_sums.b_side[i]) + scalar_sums.b_side[i];
+            gradient_sum(i) = total(batch_sums.raw_gradient[i]);
+            pair_sum(i) = total(batch_sums.raw_pair_term[i]);
+            b_side(i) = total(batch_sums.b_side[i]);
         }
         if constexpr (!matrix_correction) {
             b_side = l * b_side; // the b side shares the a side's factor
@@ -215,7 +216,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             viscous = tau_a * corrected;
         } else if constexpr (Viscous == ViscousTerm::pair) {
             for (int i = 0; i < D; ++i) {
-                viscous(i) = total(batch_sums.pair_viscous[i]) + scalar_sums.pair_viscous[i];
+                viscous(i) = total(batch_sums.pair_viscous[i]);
             }
         }
         Vector acceleration =
@@ -229,25 +230,20 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         target.volume = p.mass[a] / rho_a;
         std::array<Batch, D> wall_batch;
         wall_batch.fill(Batch(Real(0)));
-        std::array<Real, D> wall_scalar{};
         pair_loop::for_each_neighbour(
-            wall_neighbours, a, [&](auto t, const auto& k, const auto& shift) {
-                using T = decltype(t);
+            wall_neighbours, a, [&](const pair_loop::Gathered& k, const auto& shift) {
+                using T = pair_loop::Batch;
                 const auto push = m.wall.acceleration(w, target, wall_image<D, T>(walls, k, shift));
-                auto& sum = pair_loop::sums_for<T>(wall_batch, wall_scalar);
                 for (int d = 0; d < D; ++d) {
-                    sum[d] = sum[d] + push[d];
+                    wall_batch[d] = wall_batch[d] + push[d];
                 }
             });
 
         for (int d = 0; d < D; ++d) {
-            (*f.dv[d])[a] =
-                acceleration(d) + total(wall_batch[d]) + wall_scalar[d] + m.body_force[d];
-            (*f.dx[d])[a] = va[d] + m.xsph_epsilon *
-                                        (total(batch_sums.xsph[d]) + scalar_sums.xsph[d]) /
-                                        f.shepard[a];
+            (*f.dv[d])[a] = acceleration(d) + total(wall_batch[d]) + m.body_force[d];
+            (*f.dx[d])[a] = va[d] + m.xsph_epsilon * total(batch_sums.xsph[d]) / f.shepard[a];
         }
-        pair_rate[a] = std::max(pair_loop::largest(batch_sums.pair_rate), scalar_sums.pair_rate);
+        pair_rate[a] = pair_loop::largest(batch_sums.pair_rate);
     });
 }
 

@@ -87,53 +87,53 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             va[d] = p.v[d][a];
         }
         detail::GradientSums<D, pair_loop::Batch> batch_sums;
-        detail::GradientSums<D, Real> scalar_sums;
-        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
-            using T = decltype(t);
-            auto& s = pair_loop::sums_for<T>(batch_sums, scalar_sums);
-            std::array<T, D> r;
-            T r2(0);
-            const auto nb = pair_loop::load_fields<T>(packed, b);
-            for (int d = 0; d < D; ++d) {
-                r[d] = T(xa[d] - shift[d]) - nb.x[d];
-                r2 = r2 + r[d] * r[d];
-            }
-            const T distance = xsimd::sqrt(r2);
-            const T mass = nb.mass;
-            const T volume = mass / nb.rho;
-            s.shepard = s.shepard + volume * w.value(distance);
-            const T factor = w.gradient_factor(distance);
-            std::array<T, D> g; // grad_a W_ab = F (r_a - r_b)
-            for (int d = 0; d < D; ++d) {
-                g[d] = factor * r[d];
-            }
-            for (int i = 0; i < D; ++i) {
-                const T dv = nb.v[i] - T(va[i]);
-                for (int j = 0; j < D; ++j) {
-                    s.velocity[i][j] = s.velocity[i][j] + volume * dv * g[j];
-                    if constexpr (with_moment) {
-                        s.mass[i][j] = s.mass[i][j] + mass * dv * g[j];
-                        s.moment[i][j] = s.moment[i][j] - volume * g[i] * r[j];
+        pair_loop::for_each_neighbour(
+            neighbours, a, [&](const pair_loop::Gathered& b, const auto& shift) {
+                using T = pair_loop::Batch;
+                auto& s = batch_sums;
+                std::array<T, D> r;
+                T r2(0);
+                const auto nb = pair_loop::load_fields<T>(packed, b);
+                for (int d = 0; d < D; ++d) {
+                    r[d] = T(xa[d] - shift[d]) - nb.x[d];
+                    r2 = r2 + r[d] * r[d];
+                }
+                const T distance = xsimd::sqrt(r2);
+                const T mass = nb.mass;
+                const T volume = mass / nb.rho;
+                s.shepard = s.shepard + volume * w.value(distance);
+                const T factor = w.gradient_factor(distance);
+                std::array<T, D> g; // grad_a W_ab = F (r_a - r_b)
+                for (int d = 0; d < D; ++d) {
+                    g[d] = factor * r[d];
+                }
+                for (int i = 0; i < D; ++i) {
+                    const T dv = nb.v[i] - T(va[i]);
+                    for (int j = 0; j < D; ++j) {
+                        s.velocity[i][j] = s.velocity[i][j] + volume * dv * g[j];
+                        if constexpr (with_moment) {
+                            s.mass[i][j] = s.mass[i][j] + mass * dv * g[j];
+                            s.moment[i][j] = s.moment[i][j] - volume * g[i] * r[j];
+                        }
+                    }
+                    if constexpr (!with_moment) {
+                        s.mass_trace = s.mass_trace + mass * dv * g[i];
                     }
                 }
-                if constexpr (!with_moment) {
-                    s.mass_trace = s.mass_trace + mass * dv * g[i];
-                }
-            }
-        });
+            });
 
         using Matrix = Eigen::Matrix<Real, D, D>;
         Matrix moment = Matrix::Zero(), velocity, mass = Matrix::Zero();
         for (int i = 0; i < D; ++i) {
             for (int j = 0; j < D; ++j) {
-                velocity(i, j) = total(batch_sums.velocity[i][j]) + scalar_sums.velocity[i][j];
+                velocity(i, j) = total(batch_sums.velocity[i][j]);
                 if constexpr (with_moment) {
-                    moment(i, j) = total(batch_sums.moment[i][j]) + scalar_sums.moment[i][j];
-                    mass(i, j) = total(batch_sums.mass[i][j]) + scalar_sums.mass[i][j];
+                    moment(i, j) = total(batch_sums.moment[i][j]);
+                    mass(i, j) = total(batch_sums.mass[i][j]);
                 }
             }
         }
-        const Real shepard = total(batch_sums.shepard) + scalar_sums.shepard;
+        const Real shepard = total(batch_sums.shepard);
         const Matrix l = detail::correction_matrix<D>(Correction, shepard, moment);
         const Matrix gradient = velocity * l.transpose();
 
@@ -147,7 +147,7 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         if constexpr (with_moment) {
             f.drho[a] = -(l.array() * mass.array()).sum();
         } else { // L_a = l_00 I
-            f.drho[a] = -l(0, 0) * (total(batch_sums.mass_trace) + scalar_sums.mass_trace);
+            f.drho[a] = -l(0, 0) * (total(batch_sums.mass_trace));
         }
 
         VelocityGradient<D> grad;

@@ -23,8 +23,8 @@
 // indices, and a product with the matrix streams the list and the weights in batches.
 // Building writes only row a per particle (gather form): the rows do not depend on the
 // number of threads.
+#include <algorithm>
 #include <array>
-#include <type_traits>
 
 #include "boundary/packed_walls.hpp"
 #include "boundary/wall_force.hpp"
@@ -109,32 +109,36 @@ void ViscousSystem<D>::assemble(const pair_loop::PackedNeighbours<D>& packed,
         const Real mass_a = own.mass, rho_a = own.rho, mu_a = mu_eff[a];
         // for_each_neighbour runs over a's entries in order: j is the entry of b.
         std::size_t j = neighbours.start(a);
+        const std::size_t end = neighbours.start(a + 1);
         Batch batch_weight_sum(Real(0));
-        Real scalar_weight_sum = 0;
-        pair_loop::for_each_neighbour(neighbours, a, [&](auto t, const auto& b, const auto& shift) {
-            using T = decltype(t);
-            const auto other = load_fields<T>(packed, b);
-            T r2(0);
-            for (int d = 0; d < D; ++d) {
-                const T r = T(xa[d] - shift[d]) - other.x[d];
-                r2 = r2 + r * r;
-            }
-            const auto stored = r2 < T(support2) && r2 > T(0);
-            const T factor = w.gradient_factor(xsimd::sqrt(r2));
-            const T g = pair_viscous_coupling(T(mu_a), load<T>(mu_eff, b), T(rho_a), other.rho,
-                                              factor, r2, eta2);
-            const T weight = simd::select(stored, T(tau * mass_a) * other.mass * g, T(0));
-            if constexpr (std::is_same_v<T, Real>) {
-                weight_[j] = weight;
-                scalar_weight_sum += weight;
-                ++j;
-            } else {
-                weight.store_unaligned(weight_.data() + j);
+        pair_loop::for_each_neighbour(
+            neighbours, a, [&](const pair_loop::Gathered& b, const auto& shift) {
+                using T = pair_loop::Batch;
+                const auto other = load_fields<T>(packed, b);
+                T r2(0);
+                for (int d = 0; d < D; ++d) {
+                    const T r = T(xa[d] - shift[d]) - other.x[d];
+                    r2 = r2 + r * r;
+                }
+                const auto stored = r2 < T(support2) && r2 > T(0);
+                const T factor = w.gradient_factor(xsimd::sqrt(r2));
+                const T g = pair_viscous_coupling(T(mu_a), load<T>(mu_eff, b), T(rho_a), other.rho,
+                                                  factor, r2, eta2);
+                const T weight = simd::select(stored, T(tau * mass_a) * other.mass * g, T(0));
+                // The list's last batch is padded (pair_loop::for_each_neighbour): only its
+                // entries of a are stored.
+                const std::size_t entries = std::min(simd::lanes, end - j);
+                if (entries == simd::lanes) {
+                    weight.store_unaligned(weight_.data() + j);
+                } else {
+                    for (std::size_t l = 0; l < entries; ++l) {
+                        weight_[j + l] = weight.get(l);
+                    }
+                }
                 batch_weight_sum = batch_weight_sum + weight;
-                j += simd::lanes;
-            }
-        });
-        const Real weight_sum = pair_loop::total(batch_weight_sum) + scalar_weight_sum;
+                j += entries;
+            });
+        const Real weight_sum = pair_loop::total(batch_weight_sum);
 
         // The wall friction of a's boundary neighbours (force_pass's wall list).
         WallForceTarget<D> target;
@@ -143,29 +147,21 @@ void ViscousSystem<D>::assemble(const pair_loop::PackedNeighbours<D>& packed,
         Batch batch_drag(Real(0));
         std::array<Batch, D> batch_pull;
         batch_pull.fill(Batch(Real(0)));
-        Real scalar_drag = 0;
-        std::array<Real, D> scalar_pull{};
         pair_loop::for_each_neighbour(
-            wall_neighbours, a, [&](auto t, const auto& k, const auto& shift) {
-                using T = decltype(t);
+            wall_neighbours, a, [&](const pair_loop::Gathered& k, const auto& shift) {
+                using T = pair_loop::Batch;
                 const auto wall = wall_image<D, T>(walls, k, shift);
                 const T drag = wall.acting * friction.friction(w, target, wall); // <= 0
-                auto& pull = pair_loop::sums_for<T>(batch_pull, scalar_pull);
-                if constexpr (std::is_same_v<T, Real>) {
-                    scalar_drag += drag;
-                } else {
-                    batch_drag = batch_drag + drag;
-                }
+                batch_drag = batch_drag + drag;
                 for (int d = 0; d < D; ++d) {
-                    pull[d] = pull[d] + drag * wall.velocity[d];
+                    batch_pull[d] = batch_pull[d] + drag * wall.velocity[d];
                 }
             });
         const Real wall_scale = -tau * mass_a; // |c| = -c
-        diagonal_[a] =
-            mass_a + weight_sum + wall_scale * (pair_loop::total(batch_drag) + scalar_drag);
+        diagonal_[a] = mass_a + weight_sum + wall_scale * pair_loop::total(batch_drag);
         inverse_diagonal_[a] = 1 / diagonal_[a];
         for (int d = 0; d < D; ++d) {
-            wall_rhs_[d][a] = wall_scale * (pair_loop::total(batch_pull[d]) + scalar_pull[d]);
+            wall_rhs_[d][a] = wall_scale * pair_loop::total(batch_pull[d]);
         }
     });
 }

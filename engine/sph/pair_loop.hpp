@@ -1,10 +1,10 @@
 #pragma once
-// The shape every pair loop shares: gather form, xsimd batches over neighbours and a
-// scalar remainder, both running one body template. The solver's passes walk compact
-// neighbour lists (for_each_neighbour: batches gathered by index); whole-grid sums walk
-// the candidate ranges of the cells (for_each_candidate: batches of consecutive
-// particles). A pass writes only its own particle a, so results do not depend on the
-// number of threads; blocks of consecutive (Morton-ordered) cells run under TBB.
+// The shape every pair loop shares: gather form, xsimd batches over neighbours. The
+// solver's passes walk compact neighbour lists (for_each_neighbour: batches gathered by
+// index, the last one padded); whole-grid sums walk the candidate ranges of the cells
+// (for_each_candidate: batches of consecutive particles and a scalar remainder, both
+// running one body template). A pass writes only its own particle a, so results do not depend on
+// the number of threads; blocks of consecutive (Morton-ordered) cells run under TBB.
 //
 // Candidates beyond the support need no mask: the kernel and its gradient factor are
 // exactly 0 there, and every pair term is a product with one of them.
@@ -182,9 +182,15 @@ void for_each_candidate(const CellGrid<D>& grid, std::size_t cell, Body&& body) 
         });
 }
 
-// Runs body(T{}, b, shift) for every neighbour b of particle a in `list`: T = Batch with
-// b a Gathered batch for full batches, T = Real with b an index for the rest. shift is
-// the periodic shift (per lane for a batch), zero without periodic axes.
+// A distance beyond every support, m: a padding lane's periodic shift.
+inline constexpr Real far_away = 1e30;
+
+// Runs body(b, shift) for every batch b (a Gathered batch of simd::lanes entries) of the
+// neighbours of particle a in `list`; shift is the periodic shift (per lane), zero
+// without periodic axes. The last entries, fewer than simd::lanes, come as one batch too,
+// padded with copies of a's last neighbour seen from far_away: every pair term there is
+// exactly 0 (beyond the support, as above), so a body that only sums needs no mask; one
+// that stores per entry stores only the batch's first start(a + 1) - (its entry) lanes.
 template <int D, class Body>
 void for_each_neighbour(const NeighbourList<D>& list, ParticleIndex a, Body&& body) {
     constexpr std::size_t lanes = simd::lanes;
@@ -195,27 +201,36 @@ void for_each_neighbour(const NeighbourList<D>& list, ParticleIndex a, Body&& bo
     if (!list.has_shifts()) {
         const std::array<Real, D> zero{};
         for (; k + lanes <= end; k += lanes) {
-            body(Batch{}, Gathered{index + k}, zero);
+            body(Gathered{index + k}, zero);
         }
-        for (; k != end; ++k) {
-            body(Real{}, index[k], zero);
+    } else {
+        for (; k + lanes <= end; k += lanes) {
+            std::array<Batch, D> shift;
+            for (int d = 0; d < D; ++d) {
+                shift[d] = Batch::load_unaligned(list.shifts(d) + k);
+            }
+            body(Gathered{index + k}, shift);
         }
+    }
+    if (k == end) {
         return;
     }
-    for (; k + lanes <= end; k += lanes) {
-        std::array<Batch, D> shift;
+    // The last entries as one batch, padded with the last neighbour seen through a shift
+    // that puts it far away: beyond the support its every pair term is exactly 0.
+    alignas(64) ParticleIndex tail[lanes];
+    alignas(64) Real shift_lanes[D][lanes];
+    for (std::size_t l = 0; l < lanes; ++l) {
+        const bool real = k + l < end;
+        tail[l] = index[real ? k + l : end - 1];
         for (int d = 0; d < D; ++d) {
-            shift[d] = Batch::load_unaligned(list.shifts(d) + k);
+            shift_lanes[d][l] = !real ? far_away : list.has_shifts() ? list.shifts(d)[k + l] : 0;
         }
-        body(Batch{}, Gathered{index + k}, shift);
     }
-    for (; k != end; ++k) {
-        std::array<Real, D> shift;
-        for (int d = 0; d < D; ++d) {
-            shift[d] = list.shifts(d)[k];
-        }
-        body(Real{}, index[k], shift);
+    std::array<Batch, D> shift;
+    for (int d = 0; d < D; ++d) {
+        shift[d] = Batch::load_aligned(shift_lanes[d]);
     }
+    body(Gathered{tail}, shift);
 }
 
 // Runs per_particle(a, cell) for every particle, in parallel blocks of cells.

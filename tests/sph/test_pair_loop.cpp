@@ -1,13 +1,17 @@
 // The pair loop's neighbour loads: the transposing load of packed rows and the gather
-// give exactly the fields at the listed indices, in lane order.
+// give exactly the fields at the listed indices, in lane order; the walk over a list
+// visits every entry once and pads its last batch far away.
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "neighbours/neighbour_list.hpp"
+#include "sph/kernels.hpp"
 #include "sph/pair_loop.hpp"
 
 namespace {
@@ -88,3 +92,61 @@ TEST(PairLoop, PackedNeighboursHoldPositionVelocityDensityAndMass) {
 }
 
 } // namespace
+
+// for_each_neighbour: every entry of a's list once, in order, with its shift; the lanes
+// past the list's end (the padded last batch) at far_away, where the kernel is 0.
+template <int D>
+void expect_every_entry_once_and_padding_far(const std::array<bool, D>& periodic) {
+    std::mt19937 random(4);
+    std::uniform_real_distribution<Real> coordinate(0, 1);
+    ecc::Particles p(D);
+    for (int i = 0; i < 400; ++i) {
+        std::array<Real, 3> x{};
+        for (int d = 0; d < D; ++d) {
+            x[d] = coordinate(random);
+        }
+        p.add(ecc::Kind::mortar, std::span<const Real>(x.data(), D), 1000, 1);
+    }
+    std::array<Real, D> lower{}, upper;
+    upper.fill(1);
+    ecc::CellGrid<D> grid(lower, upper, 0.2, 0.02, periodic);
+    grid.build(p);
+    ecc::NeighbourList<D> list;
+    list.build(grid, grid, 0.22);
+    std::size_t padded = 0;
+    for (ParticleIndex a = 0; a < list.owner_count(); ++a) {
+        std::size_t k = list.start(a);
+        ecc::pair_loop::for_each_neighbour(
+            list, a, [&](const ecc::pair_loop::Gathered& b, const auto& shift) {
+                for (std::size_t l = 0; l < simd::lanes; ++l) {
+                    std::array<Real, D> s;
+                    for (int d = 0; d < D; ++d) {
+                        s[d] = simd::RealBatch(shift[d]).get(l);
+                    }
+                    if (k < list.start(a + 1)) {
+                        EXPECT_EQ(b[l], list.indices()[k]);
+                        for (int d = 0; d < D; ++d) {
+                            EXPECT_EQ(s[d], list.has_shifts() ? list.shifts(d)[k] : 0);
+                        }
+                        ++k;
+                    } else {
+                        EXPECT_EQ(b[l], list.indices()[list.start(a + 1) - 1]);
+                        for (int d = 0; d < D; ++d) {
+                            EXPECT_EQ(s[d], ecc::pair_loop::far_away);
+                        }
+                        ++padded;
+                    }
+                }
+            });
+        EXPECT_EQ(k, list.start(a + 1)) << "particle " << a;
+    }
+    EXPECT_GT(padded, 0u); // the case was exercised
+    const ecc::CubicSplineKernel<D> w(0.1);
+    EXPECT_EQ(w.value(ecc::pair_loop::far_away), 0);
+    EXPECT_EQ(w.gradient_factor(ecc::pair_loop::far_away), 0);
+}
+
+TEST(PairLoop, ForEachNeighbourVisitsEveryEntryOnceAndPadsTheLastBatchFarAway) {
+    expect_every_entry_once_and_padding_far<2>({false, false});
+    expect_every_entry_once_and_padding_far<3>({true, false, false});
+}
