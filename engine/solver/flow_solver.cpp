@@ -191,8 +191,10 @@ void FlowSolver<D>::build_neighbour_lists() {
 }
 
 // The wall force reaches a little past the support (WallForceModel::reach); the list keeps
-// what the cells around a particle hold within that reach (+ skin). Candidates beyond
-// the cells' edge (support + skin) stay out, as a walk over the cells leaves them out.
+// the boundary particles of the cells around a particle within that reach + skin. Cells
+// are support + skin wide, so beyond that distance (where only the corners of a
+// footprint, psi near 2h and |xi| near a spacing, still push, and barely) a boundary
+// particle is in the list only if its cell is adjacent, as it was in a walk over the cells.
 template <int D>
 void FlowSolver<D>::build_wall_neighbour_list() {
     wall_neighbours_.build(grid_, wall_grid_, wall_reach_ + wall_grid_.skin());

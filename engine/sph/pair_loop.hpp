@@ -3,8 +3,9 @@
 // solver's passes walk compact neighbour lists (for_each_neighbour: batches gathered by
 // index, the last one padded); whole-grid sums walk the candidate ranges of the cells
 // (for_each_candidate: batches of consecutive particles and a scalar remainder, both
-// running one body template). A pass writes only its own particle a, so results do not depend on
-// the number of threads; blocks of consecutive (Morton-ordered) cells run under TBB.
+// running one body template). A pass writes only its own particle a, so results do not
+// depend on the number of threads; blocks of consecutive (Morton-ordered) cells run under
+// TBB.
 //
 // Candidates beyond the support need no mask: the kernel and its gradient factor are
 // exactly 0 there, and every pair term is a product with one of them.
