@@ -147,7 +147,7 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         if constexpr (with_moment) {
             f.drho[a] = -(l.array() * mass.array()).sum();
         } else { // L_a = l_00 I
-            f.drho[a] = -l(0, 0) * (total(batch_sums.mass_trace));
+            f.drho[a] = -l(0, 0) * total(batch_sums.mass_trace);
         }
 
         VelocityGradient<D> grad;
