@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "core/real.hpp"
 
@@ -19,6 +20,13 @@ namespace ecc::simd {
 
 using RealBatch = xsimd::batch<Real>;
 inline constexpr std::size_t lanes = RealBatch::size;
+
+// N = 2 or 4 Reals as one vector value (GCC's vector extension, lowered to the registers
+// the target has): the components of one particle, for one load and one multiply-add.
+typedef Real Real2 __attribute__((vector_size(2 * sizeof(Real))));
+typedef Real Real4 __attribute__((vector_size(4 * sizeof(Real))));
+template <int N>
+using RealVector = std::conditional_t<N == 4, Real4, std::conditional_t<N == 2, Real2, void>>;
 
 inline Real select(bool condition, Real if_true, Real if_false) {
     return condition ? if_true : if_false;

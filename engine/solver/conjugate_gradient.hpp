@@ -4,12 +4,14 @@
 // solver/viscous_system.hpp), matrix-free: the System supplies one row of A at a time,
 //
 //   system.size()                                  rows n
+//   System::stride                                 S >= D, components per row in x
 //   system.row(a, x, y)       y_d = (A x_d)_a      for d < D (x interleaved: x_d of row b
-//                                                  at x[D b + d])
+//                                                  at x[S b + d], x[S b + D ...] = 0)
 //   system.inverse_diagonal(a)                     1 / A_aa
 //
 // The iterates are kept interleaved, so that a row's product reads each neighbour's D
-// components from one place (one cache line) rather than from D arrays.
+// components from one place (one cache line) rather than from D arrays; S > D pads them
+// to a vector's width (ViscousSystem: 4 in 3D).
 // The D recurrences run in lockstep, each with its own alpha and beta (the Krylov space
 // of each component), so one sweep over the matrix serves all D. They stop together when
 //   sqrt(sum_d |b_d - A x_d|^2) <= tolerance sqrt(sum_d |b_d|^2)
@@ -47,15 +49,19 @@ public:
     ConjugateGradientResult solve(const System& system, const std::array<const Real*, D>& b,
                                   const std::array<Real*, D>& x, Real tolerance,
                                   int max_iterations) {
+        constexpr int stride = System::stride;
         const std::size_t n = system.size();
-        resize(n);
+        resize(n, stride * n);
         Real* xi = x_.data();
         Real* r = r_.data();
         Real* p = p_.data();
         Real* q = q_.data();
         for_blocks(n, [&](std::size_t a) {
             for (int d = 0; d < D; ++d) {
-                xi[D * a + d] = x[d][a];
+                xi[stride * a + d] = x[d][a];
+            }
+            for (int d = D; d < stride; ++d) { // the padding the rows read: 0
+                xi[stride * a + d] = p[stride * a + d] = 0;
             }
         });
         // r = b - A x, p = z = M^-1 r.
@@ -65,11 +71,11 @@ public:
             const Real inverse = system.inverse_diagonal(a);
             for (int d = 0; d < D; ++d) {
                 const Real residual = b[d][a] - ax[d];
-                r[D * a + d] = residual;
-                p[D * a + d] = inverse * residual;
-                s[d] += residual * p[D * a + d];   // r.z
-                s[D + d] += residual * residual;   // r.r
-                s[2 * D + d] += b[d][a] * b[d][a]; // b.b
+                r[stride * a + d] = residual;
+                p[stride * a + d] = inverse * residual;
+                s[d] += residual * p[stride * a + d]; // r.z
+                s[D + d] += residual * residual;      // r.r
+                s[2 * D + d] += b[d][a] * b[d][a];    // b.b
             }
         });
         Real rhs_norm2 = 0, residual_norm2 = 0;
@@ -95,8 +101,8 @@ public:
                 std::array<Real, D> ap;
                 system.row(a, p, ap);
                 for (int d = 0; d < D; ++d) {
-                    q[D * a + d] = ap[d];
-                    s[d] += p[D * a + d] * ap[d];
+                    q[stride * a + d] = ap[d];
+                    s[d] += p[stride * a + d] * ap[d];
                 }
             });
             std::array<Real, D> alpha;
@@ -107,7 +113,7 @@ public:
             const Sums updated = block_sums(n, [&](std::size_t a, Sums& s) {
                 const Real inverse = system.inverse_diagonal(a);
                 for (int d = 0; d < D; ++d) {
-                    const std::size_t i = D * a + d;
+                    const std::size_t i = stride * a + d;
                     xi[i] += alpha[d] * p[i];
                     r[i] -= alpha[d] * q[i];
                     s[d] += r[i] * r[i] * inverse;
@@ -125,7 +131,7 @@ public:
             for_blocks(n, [&](std::size_t a) {
                 const Real inverse = system.inverse_diagonal(a);
                 for (int d = 0; d < D; ++d) {
-                    p[D * a + d] = inverse * r[D * a + d] + beta[d] * p[D * a + d];
+                    p[stride * a + d] = inverse * r[stride * a + d] + beta[d] * p[stride * a + d];
                 }
             });
             ++result.iterations;
@@ -133,7 +139,7 @@ public:
         }
         for_blocks(n, [&](std::size_t a) {
             for (int d = 0; d < D; ++d) {
-                x[d][a] = xi[D * a + d];
+                x[d][a] = xi[stride * a + d];
             }
         });
         result.converged = result.relative_residual <= tolerance;
@@ -144,11 +150,11 @@ private:
     static constexpr std::size_t block_size = 2048; // rows per reduction block (fixed)
     using Sums = std::array<Real, 3 * D>;
 
-    void resize(std::size_t n) {
+    void resize(std::size_t rows, std::size_t length) {
         for (AlignedVector<Real>* v : {&x_, &r_, &p_, &q_}) {
-            v->resize(D * n);
+            v->resize(length);
         }
-        partial_.resize((n + block_size - 1) / block_size);
+        partial_.resize((rows + block_size - 1) / block_size);
     }
 
     template <class PerRow>
@@ -186,7 +192,7 @@ private:
         return total;
     }
 
-    AlignedVector<Real> x_, r_, p_, q_; // interleaved, D * n
+    AlignedVector<Real> x_, r_, p_, q_; // interleaved, System::stride * n
     std::vector<Sums> partial_;
 };
 

@@ -51,19 +51,34 @@ public:
                   const Kernel& w, const WallForceModel<D>& friction, Real tau);
 
     std::size_t size() const { return diagonal_.size(); }
-    // y_d = (A x_d)_a, x interleaved (x_d of particle b at x[D b + d]).
+    // Components per particle in the interleaved vectors: D, padded to 4 in 3D, so that a
+    // neighbour's components are one aligned vector load (Components below).
+    static constexpr int stride = D == 3 ? 4 : D;
+    // y_d = (A x_d)_a, x interleaved (x_d of particle b at x[stride b + d], the padding 0,
+    // aligned to stride Reals).
     void row(std::size_t a, const Real* x, std::array<Real, D>& y) const {
+        // A neighbour's stride components as one vector: one load and one multiply-add an
+        // entry.
+        using Components = simd::RealVector<stride>;
+        const auto* xs = reinterpret_cast<const Components*>(x);
         const ParticleIndex* index = neighbours_->indices();
+        const Real* weight = weight_.data();
+        std::size_t j = neighbours_->start(static_cast<ParticleIndex>(a));
         const std::size_t end = neighbours_->start(static_cast<ParticleIndex>(a + 1));
-        std::array<Real, D> off{};
-        for (std::size_t j = neighbours_->start(static_cast<ParticleIndex>(a)); j != end; ++j) {
-            const Real* xb = x + D * std::size_t{index[j]};
-            for (int d = 0; d < D; ++d) {
-                off[d] += weight_[j] * xb[d];
+        // Four independent partial sums, so that consecutive entries do not wait on one
+        // another's multiply-add.
+        Components off[4] = {};
+        for (; j + 4 <= end; j += 4) {
+            for (int u = 0; u < 4; ++u) {
+                off[u] += weight[j + u] * xs[index[j + u]];
             }
         }
+        for (int u = 0; j != end; ++j, ++u) {
+            off[u] += weight[j] * xs[index[j]];
+        }
+        const Components sum = (off[0] + off[1]) + (off[2] + off[3]);
         for (int d = 0; d < D; ++d) {
-            y[d] = diagonal_[a] * x[D * a + d] - off[d];
+            y[d] = diagonal_[a] * x[stride * a + d] - sum[d];
         }
     }
     Real inverse_diagonal(std::size_t a) const { return inverse_diagonal_[a]; }

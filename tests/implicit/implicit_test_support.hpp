@@ -62,26 +62,41 @@ inline Real shear_wave_amplitude(const Particles& p, Real k) {
     return projection / norm;
 }
 
-// A 2D tank (walls: floor and sides) holding a column of liquid under gravity, with a
-// disturbed velocity field; `mass_spread` varies the particle masses by up to that
-// fraction (random, seeded), to exercise the mass weighting.
-inline FlowScene<2> disturbed_tank(const SolverSettings& s, Real width, Real height,
-                                   Real mass_spread) {
-    FlowScene<2> scene;
+// A tank (walls: floor and sides; in 3D `width` square) holding a column of liquid under
+// gravity, with a disturbed velocity field; `mass_spread` varies the particle masses by up
+// to that fraction (random, seeded), to exercise the mass weighting.
+template <int D>
+FlowScene<D> disturbed_tank(const SolverSettings& s, Real width, Real height, Real mass_spread) {
+    FlowScene<D> scene;
     scene.fill_height = height;
-    scene.lower = {-0.02, -0.02};
-    scene.upper = {width + 0.02, 2 * height + 0.02};
+    std::array<Real, D> fill_upper;
+    fill_upper.fill(width);
+    fill_upper[D - 1] = height;
+    scene.lower.fill(-0.02);
+    for (int d = 0; d < D; ++d) {
+        scene.upper[d] = fill_upper[d] + 0.02;
+    }
+    scene.upper[D - 1] += height; // room to slosh
     const auto eos = TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, 9.81,
                                                            scene.fill_height);
-    add_lattice_fill<2>(scene.fluid, {0.0, 0.0}, {width, height}, s.dx, height, eos, 9.81);
-    scene.walls.add(sample_open_box_2d({0, 0, 0}, {width, 2 * height, 0}, s.dx), 0);
+    std::array<Real, D> origin{};
+    add_lattice_fill<D>(scene.fluid, origin, fill_upper, s.dx, height, eos, 9.81);
+    Vec3 box_upper{width, width, 0};
+    box_upper[D - 1] = 2 * height;
+    if constexpr (D == 2) {
+        scene.walls.add(sample_open_box_2d({0, 0, 0}, box_upper, s.dx), 0);
+    } else {
+        scene.walls.add(sample_open_box_3d({0, 0, 0}, box_upper, s.dx), 0);
+    }
     scene.parts.push_back({"tank", MotionSchedule::stationary()});
-    scene.body_force = {0, -9.81};
+    scene.body_force.fill(0);
+    scene.body_force[D - 1] = -9.81;
     std::mt19937_64 random(11);
     std::uniform_real_distribution<Real> u(-1, 1);
     for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
-        scene.fluid.v[0][a] = 0.05 * u(random);
-        scene.fluid.v[1][a] = 0.05 * u(random);
+        for (int d = 0; d < D; ++d) {
+            scene.fluid.v[d][a] = 0.05 * u(random);
+        }
         scene.fluid.mass[a] *= 1 + mass_spread * u(random);
     }
     return scene;

@@ -16,6 +16,7 @@ namespace {
 // so SPD; its eigenvalues lie in [shift, 8 + shift + 2] (Gershgorin): kappa(A) <= 1001 at
 // shift 0.01, and the Jacobi-scaled matrix's kappa is below that (<= 401, Gershgorin).
 struct Tridiagonal {
+    static constexpr int stride = 2; // components per row in the interleaved vectors
     std::size_t n;
     Real shift;
     std::size_t size() const { return n; }

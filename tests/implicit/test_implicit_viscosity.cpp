@@ -104,7 +104,7 @@ TEST(ImplicitViscosity, SameResultOnOneAndTwoThreads) {
         s.xsph_epsilon = 0.5;
         s.density_filter_interval = 10;
         s.cg_tolerance = 1e-6;
-        FlowSolver<2> solver(test::disturbed_tank(s, 0.1, 0.06, 0.0), s);
+        FlowSolver<2> solver(test::disturbed_tank<2>(s, 0.1, 0.06, 0.0), s);
         for (int k = 0; k < 20; ++k) {
             solver.step();
         }
@@ -135,7 +135,7 @@ TEST(ImplicitViscosity, StopsAfterCgMaxFailuresUnconvergedSolves) {
     s.cg_tolerance = 1e-14;
     s.cg_max_iterations = 1;
     s.cg_max_failures = 3;
-    FlowSolver<2> solver(test::disturbed_tank(s, 0.04, 0.03, 0.0), s);
+    FlowSolver<2> solver(test::disturbed_tank<2>(s, 0.04, 0.03, 0.0), s);
     solver.step(); // two failed solves
     EXPECT_EQ(solver.viscous_solve_statistics().failures, 2u);
     EXPECT_FALSE(solver.check_stability());

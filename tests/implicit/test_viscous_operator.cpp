@@ -3,6 +3,7 @@
 // the same viscous and friction accelerations as the explicit pair form.
 #include <cmath>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -13,8 +14,9 @@ namespace ecc {
 namespace {
 
 // Cross material (mu_eff from 17 to 17000 Pa s over the disturbed flow), nu_w = 0.55.
-SolverSettings cross_pair_settings(Real dx, bool implicit) {
+SolverSettings cross_pair_settings(Real dx, bool implicit, int dimension = 2) {
     SolverSettings s = test::pair_form_liquid(dx, 17, implicit);
+    s.dimension = dimension;
     s.rheology = RheologyModel::cross;
     s.material = RheologyParameters{};
     s.material.density = 2065;
@@ -22,12 +24,13 @@ SolverSettings cross_pair_settings(Real dx, bool implicit) {
     return s;
 }
 
-WallForceModel<2> friction_model(const SolverSettings& s) {
+template <int D = 2>
+WallForceModel<D> friction_model(const SolverSettings& s) {
     WallForceParameters wall;
     wall.smoothing_length = s.h;
     wall.particle_spacing = s.dx;
     wall.wall_viscosity = s.wall_viscosity;
-    return WallForceModel<2>(wall);
+    return WallForceModel<D>(wall);
 }
 
 // A channel periodic along x between a floor and a ceiling (each sampled once per period).
@@ -56,12 +59,13 @@ FlowScene<2> periodic_channel(const SolverSettings& s) {
     return scene;
 }
 
-using Vectors = std::array<AlignedVector<Real>, 2>;
+template <int D = 2>
+using Vectors = std::array<AlignedVector<Real>, D>;
 
-Vectors random_vectors(std::size_t n, std::uint64_t seed) {
+Vectors<> random_vectors(std::size_t n, std::uint64_t seed) {
     std::mt19937_64 random(seed);
     std::normal_distribution<Real> normal;
-    Vectors v;
+    Vectors<> v;
     for (auto& c : v) {
         c.resize(n);
         for (auto& x : c) {
@@ -71,26 +75,31 @@ Vectors random_vectors(std::size_t n, std::uint64_t seed) {
     return v;
 }
 
-Vectors product(const ViscousSystem<2>& system, const Vectors& x) {
-    Vectors y;
+template <int D>
+Vectors<D> product(const ViscousSystem<D>& system, const std::type_identity_t<Vectors<D>>& x) {
+    constexpr int stride = ViscousSystem<D>::stride;
+    Vectors<D> y;
     for (auto& c : y) {
         c.resize(system.size());
     }
-    std::vector<Real> rows(2 * system.size()); // x interleaved, as the rows read it
+    // x interleaved, as the rows read it, padded with 0
+    AlignedVector<Real> rows(stride * system.size(), 0);
     for (std::size_t a = 0; a < system.size(); ++a) {
-        rows[2 * a] = x[0][a];
-        rows[2 * a + 1] = x[1][a];
+        for (int d = 0; d < D; ++d) {
+            rows[stride * a + d] = x[d][a];
+        }
     }
-    std::array<Real, 2> row;
+    std::array<Real, D> row;
     for (std::size_t a = 0; a < system.size(); ++a) {
         system.row(a, rows.data(), row);
-        y[0][a] = row[0];
-        y[1][a] = row[1];
+        for (int d = 0; d < D; ++d) {
+            y[d][a] = row[d];
+        }
     }
     return y;
 }
 
-Real dot(const Vectors& x, const Vectors& y) {
+Real dot(const Vectors<>& x, const Vectors<>& y) {
     Real s = 0;
     for (int d = 0; d < 2; ++d) {
         for (std::size_t a = 0; a < x[d].size(); ++a) {
@@ -126,9 +135,9 @@ void expect_symmetric_positive_definite(FlowScene<2> scene, const SolverSettings
     }
 
     for (std::uint64_t trial = 0; trial < 5; ++trial) {
-        const Vectors x = random_vectors(p.size(), 2 * trial + 1);
-        const Vectors y = random_vectors(p.size(), 2 * trial + 2);
-        const Vectors ax = product(system, x), ay = product(system, y);
+        const Vectors<> x = random_vectors(p.size(), 2 * trial + 1);
+        const Vectors<> y = random_vectors(p.size(), 2 * trial + 2);
+        const Vectors<> ax = product(system, x), ay = product(system, y);
         // Symmetric to round-off: the sums of about entries() products of similar size.
         const Real scale = std::sqrt(dot(x, x) * dot(ay, ay));
         EXPECT_NEAR(dot(x, ay), dot(y, ax), 1e-12 * scale);
@@ -145,7 +154,7 @@ void expect_symmetric_positive_definite(FlowScene<2> scene, const SolverSettings
 
 TEST(ViscousSystem, SymmetricPositiveDefiniteInATankWithWalls) {
     const SolverSettings s = cross_pair_settings(0.002, true);
-    expect_symmetric_positive_definite(test::disturbed_tank(s, 0.06, 0.04, 0.2), s);
+    expect_symmetric_positive_definite(test::disturbed_tank<2>(s, 0.06, 0.04, 0.2), s);
 }
 
 TEST(ViscousSystem, SymmetricPositiveDefiniteInAPeriodicChannel) {
@@ -154,31 +163,36 @@ TEST(ViscousSystem, SymmetricPositiveDefiniteInAPeriodicChannel) {
 }
 
 // (A v - M v - wall part)_a = -tau m_a (viscous + friction acceleration)_a: the matrix and
-// the explicit pair form (force_pass) compute the same accelerations, walls included.
-TEST(ViscousSystem, MatchesTheExplicitPairFormAndWallFriction) {
-    const SolverSettings explicit_settings = cross_pair_settings(0.002, false);
-    const SolverSettings implicit_settings = cross_pair_settings(0.002, true);
-    FlowScene<2> scene = test::disturbed_tank(explicit_settings, 0.06, 0.04, 0.2);
+// the explicit pair form (force_pass) compute the same accelerations, walls included; in
+// 3D the rows read padded 4-component vectors (ViscousSystem::stride).
+template <int D>
+void expect_the_explicit_pair_form_and_wall_friction(Real dx, Real width, Real height) {
+    const SolverSettings explicit_settings = cross_pair_settings(dx, false, D);
+    const SolverSettings implicit_settings = cross_pair_settings(dx, true, D);
+    FlowScene<D> scene = test::disturbed_tank<D>(explicit_settings, width, height, 0.2);
     // A tank sliding along x, so that the friction's right-hand side is exercised too.
     scene.parts[0].motion = MotionSchedule::translation({0.03, 0, 0}, 0);
-    FlowSolver<2> with_viscous(FlowScene<2>(scene), explicit_settings);
-    FlowSolver<2> without(std::move(scene), implicit_settings);
+    FlowSolver<D> with_viscous(FlowScene<D>(scene), explicit_settings);
+    FlowSolver<D> without(std::move(scene), implicit_settings);
     with_viscous.evaluate();
     without.evaluate();
     const Particles& p = without.fluid();
     ASSERT_EQ(with_viscous.fluid().id, p.id); // the same order after the same sort
 
-    ViscousSystem<2> system;
+    ViscousSystem<D> system;
     const Real tau = 1e-4;
     system.assemble(without.packed_neighbours(), without.fields().mu_eff, without.fluid_grid(),
                     without.fluid_neighbours(), without.wall_neighbours(), without.packed_walls(),
-                    CubicSplineKernel<2>(implicit_settings.h), friction_model(implicit_settings),
+                    CubicSplineKernel<D>(implicit_settings.h), friction_model<D>(implicit_settings),
                     tau);
-    const Vectors v = {p.v[0], p.v[1]};
-    const Vectors av = product(system, v);
+    Vectors<D> v;
+    for (int d = 0; d < D; ++d) {
+        v[d] = p.v[d];
+    }
+    const Vectors<D> av = product(system, v);
     Real scale = 0, wall_rhs = 0;
     for (std::size_t a = 0; a < p.size(); ++a) {
-        for (int d = 0; d < 2; ++d) {
+        for (int d = 0; d < D; ++d) {
             scale = std::max(
                 scale, std::abs((*with_viscous.fields().dv[d])[a] - (*without.fields().dv[d])[a]));
             wall_rhs = std::max(wall_rhs, std::abs(system.wall_rhs(d)[a]));
@@ -187,7 +201,7 @@ TEST(ViscousSystem, MatchesTheExplicitPairFormAndWallFriction) {
     ASSERT_GT(scale, 1.0);  // the viscous accelerations are large (m/s^2)
     ASSERT_GT(wall_rhs, 0); // and the moving walls enter the right-hand side
     for (std::size_t a = 0; a < p.size(); ++a) {
-        for (int d = 0; d < 2; ++d) {
+        for (int d = 0; d < D; ++d) {
             const Real explicit_viscous =
                 (*with_viscous.fields().dv[d])[a] - (*without.fields().dv[d])[a];
             const Real from_matrix =
@@ -198,6 +212,14 @@ TEST(ViscousSystem, MatchesTheExplicitPairFormAndWallFriction) {
                 << "particle " << a << " axis " << d;
         }
     }
+}
+
+TEST(ViscousSystem, MatchesTheExplicitPairFormAndWallFriction) {
+    expect_the_explicit_pair_form_and_wall_friction<2>(0.002, 0.06, 0.04);
+}
+
+TEST(ViscousSystem, MatchesTheExplicitPairFormAndWallFrictionIn3d) {
+    expect_the_explicit_pair_form_and_wall_friction<3>(0.004, 0.06, 0.04);
 }
 
 } // namespace
