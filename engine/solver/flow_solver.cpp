@@ -57,7 +57,8 @@ template <int D>
 ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, Real w_at_dx) {
     const auto eos = TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, s.gravity,
                                                            scene.fill_height);
-    WallForceParameters wall = wall_parameters(scene, s, eos);
+    const WallForceParameters with_friction = wall_parameters(scene, s, eos);
+    WallForceParameters wall = with_friction;
     if (s.implicit_viscosity) { // the implicit step takes the friction (viscous_system.hpp)
         wall.wall_viscosity = 0;
     }
@@ -67,7 +68,8 @@ ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, R
                           s.tensile_correction ? Real(1) : Real(0),
                           s.xsph_epsilon,
                           WallForceModel<D>(wall),
-                          scene.body_force};
+                          scene.body_force,
+                          WallForceModel<D>(with_friction)};
 }
 
 template <int D>
@@ -118,7 +120,6 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
       kernel_(make_kernel<D>(settings)),
       rheology_(make_rheology(settings.rheology, settings.material)),
       models_(make_models<D>(scene_, settings, kernel_at<D>(kernel_, settings.dx))),
-      wall_friction_(wall_parameters(scene_, settings, models_.eos)),
       grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
             settings.neighbour_skin * 2 * settings.h, scene_.periodic),
       wall_grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
@@ -143,7 +144,7 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                     ScopedPhase timed(phase_times_, Phase::force_pass);
                     force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, neighbours_, packed_,
                                                 force_terms_, wall_neighbours_, packed_walls_, w,
-                                                models_, pair_rate_);
+                                                models_, pair_rate_, viscous_coefficients_);
                 };
             };
             auto bind_viscous = [&]<KernelCorrection C>() {
@@ -166,11 +167,6 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                 bind_viscous.template operator()<KernelCorrection::none>();
                 break;
             }
-            assemble_viscous_ = [this, w](Real interval) {
-                viscous_system_.assemble(packed_, fields_.mu_eff, grid_, neighbours_,
-                                         wall_neighbours_, packed_walls_, w, wall_friction_,
-                                         interval);
-            };
         },
         kernel_);
     if (scene_.fibres) {
@@ -308,8 +304,8 @@ void FlowSolver<D>::solve_fibre_links(Real interval) {
 template <int D>
 void FlowSolver<D>::solve_viscous_step(Real interval, const char* stage) {
     ScopedPhase timed(phase_times_, Phase::viscous_solve);
-    assemble_viscous_(interval);
     Particles& p = scene_.fluid;
+    viscous_system_.assemble(viscous_coefficients_, p.mass, interval);
     const FluidFields<D>& f = fields_;
     std::array<const Real*, D> rhs;
     std::array<Real*, D> solution;

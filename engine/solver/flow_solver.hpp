@@ -80,12 +80,10 @@ public:
     const CellGrid<D>& fluid_grid() const { return grid_; }
     // The fluid's neighbour list (pairs within support + skin at the last build).
     const NeighbourList<D>& fluid_neighbours() const { return neighbours_; }
-    // The fluid's boundary neighbours (within the wall force's reach + skin) and the walls'
-    // packed rows of the last evaluation.
+    // The fluid's boundary neighbours (within the wall force's reach + skin).
     const NeighbourList<D>& wall_neighbours() const { return wall_neighbours_; }
-    const PackedWalls<D>& packed_walls() const { return packed_walls_; }
-    // The fluid's packed neighbour rows of the last evaluation.
-    const pair_loop::PackedNeighbours<D>& packed_neighbours() const { return packed_; }
+    // With the implicit viscous step: its coefficients from the last evaluation's pass 2.
+    const ViscousCoefficients<D>& viscous_coefficients() const { return viscous_coefficients_; }
     const PackedForceTerms<D>& force_terms() const { return force_terms_; }
 
     // The first problem in the current state, if any (stability_check.hpp); with the
@@ -124,7 +122,6 @@ private:
     KernelVariant kernel_;
     Rheology rheology_;
     ForceModels<D> models_;
-    WallForceModel<D> wall_friction_; // the implicit step's (force_pass's has nu_w = 0 then)
     CellGrid<D> grid_;
     CellGrid<D> wall_grid_;
     Real wall_reach_;                       // WallForceModel::reach of the walls
@@ -134,7 +131,7 @@ private:
     pair_loop::PackedNeighbours<D> packed_; // the passes' neighbour fields, per evaluation
     PackedForceTerms<D> force_terms_;       // pass 1's results for pass 2, per evaluation
     std::function<void()> passes_;          // the instantiation for the run's kernel and correction
-    std::function<void(Real)> assemble_viscous_; // viscous_system_ for an interval
+    ViscousCoefficients<D> viscous_coefficients_; // pass 2's, with the implicit viscous step
     ViscousSystem<D> viscous_system_;
     ConjugateGradient<D> conjugate_gradient_;
     std::array<AlignedVector<Real>, D> viscous_rhs_;

@@ -29,7 +29,10 @@
 // The viscous term (ViscousTerm): the stress divergence above; or the pair form
 // sum_b m_b g_ab (v_b - v_a) of solver/pair_viscosity.hpp (raw kernel, uncorrected); or
 // none, when the implicit step adds it (and then the wall model comes without friction:
-// solver/viscous_system.hpp takes both).
+// solver/viscous_system.hpp takes both). With `implicit` the pass writes that step's
+// coefficients as it walks the same pairs and boundary neighbours
+// (solver/viscous_coefficients.hpp), so that no second walk computes them again.
+#include <algorithm>
 #include <array>
 
 #include <Eigen/Dense>
@@ -42,6 +45,7 @@
 #include "solver/force_terms.hpp"
 #include "solver/pair_viscosity.hpp"
 #include "solver/solver_settings.hpp"
+#include "solver/viscous_coefficients.hpp"
 #include "sph/artificial_viscosity.hpp"
 #include "sph/equation_of_state.hpp"
 #include "sph/pair_loop.hpp"
@@ -62,6 +66,7 @@ struct ForceModels {
     Real xsph_epsilon;
     WallForceModel<D> wall;
     std::array<Real, D> body_force; // gravity (or a driving acceleration), m/s^2
+    WallForceModel<D> friction;     // the implicit step's wall friction (`wall` has nu_w = 0)
 };
 
 namespace detail {
@@ -90,7 +95,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 const NeighbourList<D>& neighbours, const pair_loop::PackedNeighbours<D>& packed,
                 const PackedForceTerms<D>& terms, const NeighbourList<D>& wall_neighbours,
                 const PackedWalls<D>& walls, const Kernel& w, const ForceModels<D>& m,
-                AlignedVector<Real>& pair_rate) {
+                AlignedVector<Real>& pair_rate, ViscousCoefficients<D>& implicit) {
     using pair_loop::Batch;
     using pair_loop::load;
     using pair_loop::total;
@@ -98,6 +103,10 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
     // The share of the pair terms on the a side (the rest goes with L_b on the b side).
     constexpr Real a_share = matrix_correction ? 0.5 : 1.0;
     constexpr bool stress_divergence = Viscous == ViscousTerm::stress_divergence;
+    constexpr bool implicit_viscous = Viscous == ViscousTerm::implicit;
+    if constexpr (implicit_viscous) {
+        implicit.prepare(neighbours, p.size());
+    }
     const Real support2 = w.support_radius() * w.support_radius();
     const Real eta2 = 0.0025 * support2; // 0.01 h^2
 
@@ -114,6 +123,10 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             m.tensile_weight * TensileCorrection::particle_coefficient(own.pressure_term);
 
         detail::ForceSums<D, Batch> batch_sums;
+        // for_each_neighbour runs over a's entries in order: entry is that of b's lane 0.
+        std::size_t entry = neighbours.start(a);
+        const std::size_t end = neighbours.start(a + 1);
+        Batch batch_pair_sum(Real(0));
         pair_loop::for_each_neighbour(
             neighbours, a, [&](const pair_loop::Gathered& b, const auto& shift) {
                 using T = pair_loop::Batch;
@@ -162,6 +175,24 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 if constexpr (Viscous == ViscousTerm::pair) {
                     pair_viscous = mass * pair_viscous_coupling(T(own.mu_eff), tb.mu_eff, T(rho_a),
                                                                 rho_b, factor, r2, eta2);
+                }
+                if constexpr (implicit_viscous) { // m_a m_b g_ab
+                    const T coupling = T(p.mass[a]) * mass *
+                                       pair_viscous_coupling(T(own.mu_eff), tb.mu_eff, T(rho_a),
+                                                             rho_b, factor, r2, eta2);
+                    const T weight = simd::select(r2 < T(support2) && r2 > T(0), coupling, T(0));
+                    // The list's last batch is padded (pair_loop::for_each_neighbour): only
+                    // its entries of a are stored.
+                    const std::size_t entries = std::min(simd::lanes, end - entry);
+                    if (entries == simd::lanes) {
+                        weight.store_unaligned(implicit.pair.data() + entry);
+                    } else {
+                        for (std::size_t l = 0; l < entries; ++l) {
+                            implicit.pair[entry + l] = weight.get(l);
+                        }
+                    }
+                    batch_pair_sum = batch_pair_sum + weight;
+                    entry += entries;
                 }
                 for (int i = 0; i < D; ++i) {
                     T viscous_b(0);
@@ -228,16 +259,33 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         target.velocity = va;
         target.sound_speed = c_a;
         target.volume = p.mass[a] / rho_a;
-        std::array<Batch, D> wall_batch;
+        std::array<Batch, D> wall_batch, friction_pull;
         wall_batch.fill(Batch(Real(0)));
+        friction_pull.fill(Batch(Real(0)));
+        Batch friction(Real(0));
         pair_loop::for_each_neighbour(
             wall_neighbours, a, [&](const pair_loop::Gathered& k, const auto& shift) {
                 using T = pair_loop::Batch;
-                const auto push = m.wall.acceleration(w, target, wall_image<D, T>(walls, k, shift));
+                const auto wall = wall_image<D, T>(walls, k, shift);
+                const auto push = m.wall.acceleration(w, target, wall);
                 for (int d = 0; d < D; ++d) {
                     wall_batch[d] = wall_batch[d] + push[d];
                 }
+                if constexpr (implicit_viscous) { // |c_ak| and |c_ak| v_k
+                    const T drag = -wall.acting * m.friction.friction(w, target, wall);
+                    friction = friction + drag;
+                    for (int d = 0; d < D; ++d) {
+                        friction_pull[d] = friction_pull[d] + drag * wall.velocity[d];
+                    }
+                }
             });
+        if constexpr (implicit_viscous) {
+            implicit.pair_sum[a] = total(batch_pair_sum);
+            implicit.friction[a] = p.mass[a] * total(friction);
+            for (int d = 0; d < D; ++d) {
+                implicit.friction_pull[d][a] = p.mass[a] * total(friction_pull[d]);
+            }
+        }
 
         for (int d = 0; d < D; ++d) {
             (*f.dv[d])[a] = acceleration(d) + total(wall_batch[d]) + m.body_force[d];

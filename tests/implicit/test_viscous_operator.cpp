@@ -24,15 +24,6 @@ SolverSettings cross_pair_settings(Real dx, bool implicit, int dimension = 2) {
     return s;
 }
 
-template <int D = 2>
-WallForceModel<D> friction_model(const SolverSettings& s) {
-    WallForceParameters wall;
-    wall.smoothing_length = s.h;
-    wall.particle_spacing = s.dx;
-    wall.wall_viscosity = s.wall_viscosity;
-    return WallForceModel<D>(wall);
-}
-
 // A channel periodic along x between a floor and a ceiling (each sampled once per period).
 FlowScene<2> periodic_channel(const SolverSettings& s) {
     const Real length = 0.02, height = 0.015;
@@ -124,9 +115,7 @@ void expect_symmetric_positive_definite(FlowScene<2> scene, const SolverSettings
               100 * *std::min_element(mu.begin(), mu.end())); // a real spread of mu_eff
     ViscousSystem<2> system;
     const Real tau = 1e-3;
-    system.assemble(solver.packed_neighbours(), mu, solver.fluid_grid(), solver.fluid_neighbours(),
-                    solver.wall_neighbours(), solver.packed_walls(), CubicSplineKernel<2>(s.h),
-                    friction_model(s), tau);
+    system.assemble(solver.viscous_coefficients(), solver.fluid().mass, tau);
     ASSERT_GT(system.entries(), 10 * system.size());
     const Particles& p = solver.fluid();
     for (std::size_t a = 0; a < p.size(); ++a) {
@@ -181,10 +170,7 @@ void expect_the_explicit_pair_form_and_wall_friction(Real dx, Real width, Real h
 
     ViscousSystem<D> system;
     const Real tau = 1e-4;
-    system.assemble(without.packed_neighbours(), without.fields().mu_eff, without.fluid_grid(),
-                    without.fluid_neighbours(), without.wall_neighbours(), without.packed_walls(),
-                    CubicSplineKernel<D>(implicit_settings.h), friction_model<D>(implicit_settings),
-                    tau);
+    system.assemble(without.viscous_coefficients(), p.mass, tau);
     Vectors<D> v;
     for (int d = 0; d < D; ++d) {
         v[d] = p.v[d];
