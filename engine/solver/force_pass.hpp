@@ -262,7 +262,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         std::array<Batch, D> wall_batch, friction_pull;
         wall_batch.fill(Batch(Real(0)));
         friction_pull.fill(Batch(Real(0)));
-        Batch friction(Real(0));
+        Batch friction_sum(Real(0));
         pair_loop::for_each_neighbour(
             wall_neighbours, a, [&](const pair_loop::Gathered& k, const auto& shift) {
                 using T = pair_loop::Batch;
@@ -273,7 +273,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 }
                 if constexpr (implicit_viscous) { // |c_ak| and |c_ak| v_k
                     const T drag = -wall.acting * m.friction.friction(w, target, wall);
-                    friction = friction + drag;
+                    friction_sum = friction_sum + drag;
                     for (int d = 0; d < D; ++d) {
                         friction_pull[d] = friction_pull[d] + drag * wall.velocity[d];
                     }
@@ -281,7 +281,7 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
             });
         if constexpr (implicit_viscous) {
             implicit.pair_sum[a] = total(batch_pair_sum);
-            implicit.friction[a] = p.mass[a] * total(friction);
+            implicit.friction[a] = p.mass[a] * total(friction_sum);
             for (int d = 0; d < D; ++d) {
                 implicit.friction_pull[d][a] = p.mass[a] * total(friction_pull[d]);
             }
