@@ -25,6 +25,7 @@
 // written by its own particle (gather form): nothing depends on the number of threads.
 #include <array>
 #include <cstddef>
+#include <cstring>
 
 #include "core/aligned_vector.hpp"
 #include "core/simd.hpp"
@@ -59,15 +60,19 @@ public:
 
     std::size_t size() const { return diagonal_.size(); }
     // Components per particle in the interleaved vectors: D, padded to 4 in 3D, so that a
-    // neighbour's components are one aligned vector load (Components below).
+    // neighbour's components are one vector load (Components below).
     static constexpr int stride = D == 3 ? 4 : D;
-    // y_d = (A x_d)_a, x interleaved (x_d of particle b at x[stride b + d], the padding 0,
-    // aligned to stride Reals).
+    // y_d = (A x_d)_a, x interleaved (x_d of particle b at x[stride b + d], the padding 0).
     void row(std::size_t a, const Real* x, std::array<Real, D>& y) const {
         // A neighbour's stride components as one vector: one load and one multiply-add an
-        // entry.
+        // entry (memcpy: read from the array of Real without breaking its aliasing rules;
+        // it compiles to the one load).
         using Components = simd::RealVector<stride>;
-        const auto* xs = reinterpret_cast<const Components*>(x);
+        const auto components = [x](ParticleIndex b) {
+            Components v;
+            std::memcpy(&v, x + stride * std::size_t{b}, sizeof v);
+            return v;
+        };
         const NeighbourList<D>& neighbours = *coefficients_->neighbours;
         const ParticleIndex* index = neighbours.indices();
         const Real* weight = coefficients_->pair.data();
@@ -78,11 +83,11 @@ public:
         Components off[4] = {};
         for (; j + 4 <= end; j += 4) {
             for (int u = 0; u < 4; ++u) {
-                off[u] += weight[j + u] * xs[index[j + u]];
+                off[u] += weight[j + u] * components(index[j + u]);
             }
         }
         for (int u = 0; j != end; ++j, ++u) {
-            off[u] += weight[j] * xs[index[j]];
+            off[u] += weight[j] * components(index[j]);
         }
         const Components sum = (off[0] + off[1]) + (off[2] + off[3]);
         for (int d = 0; d < D; ++d) {
