@@ -66,12 +66,13 @@ public:
     void row(std::size_t a, const Real* x, std::array<Real, D>& y) const {
         // A neighbour's stride components as one vector: one load and one multiply-add an
         // entry (memcpy: read from the array of Real without breaking its aliasing rules;
-        // it compiles to the one load).
+        // it compiles to the one load). Vectors go by reference only: passed or returned by
+        // value they would change the calling convention between SSE and AVX builds.
         using Components = simd::RealVector<stride>;
-        const auto components = [x](ParticleIndex b) {
-            Components v;
-            std::memcpy(&v, x + stride * std::size_t{b}, sizeof v);
-            return v;
+        const auto add = [x](Components& sum, Real w, ParticleIndex b) {
+            Components xb;
+            std::memcpy(&xb, x + stride * std::size_t{b}, sizeof xb);
+            sum += w * xb;
         };
         const NeighbourList<D>& neighbours = *coefficients_->neighbours;
         const ParticleIndex* index = neighbours.indices();
@@ -83,11 +84,11 @@ public:
         Components off[4] = {};
         for (; j + 4 <= end; j += 4) {
             for (int u = 0; u < 4; ++u) {
-                off[u] += weight[j + u] * components(index[j + u]);
+                add(off[u], weight[j + u], index[j + u]);
             }
         }
         for (int u = 0; j != end; ++j, ++u) {
-            off[u] += weight[j] * components(index[j]);
+            add(off[u], weight[j], index[j]);
         }
         const Components sum = (off[0] + off[1]) + (off[2] + off[3]);
         for (int d = 0; d < D; ++d) {
