@@ -6,8 +6,12 @@
 // beside the source study's and the experiments'. As with the material law
 // (test_bridging_validation.cpp), the comparison is reported, not enforced: the tests assert
 // the physical facts every correct run has. Hours each on 2 cores (label validation).
+// A run longer than a working session is carried across sessions by
+// scripts/validation-relay.sh, which writes the same record; RecordedRun applies the same
+// checks to the records under perf/validation/ as they are.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -20,26 +24,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class FullLengthRun : public ::testing::TestWithParam<std::string> {};
-
 double index(const nlohmann::json& summary, const std::string& name) {
     EXPECT_TRUE(summary["indices"].contains(name)) << name;
     return summary["indices"].value(name, -1.0);
 }
 
-TEST_P(FullLengthRun, ReachesTheEndAndItsIndicesArePhysical) {
-    const std::string name = GetParam();
-    const test::TempDir dir;
-    const fs::path out = dir / "run";
-    const test::Command c = test::run_engine(
-        dir, "--case " + name + " --set viscosity_solver=implicit --set viscous_form=pair --out '" +
-                 out.string() + "'");
-    ASSERT_EQ(c.exit_status, 0) << c.err;
-    const nlohmann::json summary = test::read_summary(out);
-    const fs::path records =
-        fs::path(ECC_TESTS_DIR).parent_path() / "perf" / "validation" / (name + ".json");
-    create_output_directory(records.parent_path());
-    write_file_atomically(records, summary.dump(2) + "\n");
+fs::path record_of(const std::string& name) {
+    return fs::path(ECC_TESTS_DIR).parent_path() / "perf" / "validation" / (name + ".json");
+}
+
+// What every correct full-length run of the case has.
+void expect_physical(const std::string& name, const nlohmann::json& summary) {
+    EXPECT_EQ(summary["case"], name);
     EXPECT_EQ(summary["status"], "ok"); // no particle through a wall or out of the domain
 
     if (name == "slump-mini-2d" || name == "slump-2d") {
@@ -68,13 +64,43 @@ TEST_P(FullLengthRun, ReachesTheEndAndItsIndicesArePhysical) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Validation, FullLengthRun,
-                         ::testing::Values("slump-mini-2d", "slump-2d", "vfunnel", "ubox", "beam"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string name = info.param;
-                             std::replace(name.begin(), name.end(), '-', '_');
-                             return name;
-                         });
+class FullLengthRun : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FullLengthRun, ReachesTheEndAndItsIndicesArePhysical) {
+    const std::string name = GetParam();
+    const test::TempDir dir;
+    const fs::path out = dir / "run";
+    const test::Command c = test::run_engine(
+        dir, "--case " + name + " --set viscosity_solver=implicit --set viscous_form=pair --out '" +
+                 out.string() + "'");
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    const nlohmann::json summary = test::read_summary(out);
+    create_output_directory(record_of(name).parent_path());
+    write_file_atomically(record_of(name), summary.dump(2) + "\n");
+    expect_physical(name, summary);
+}
+
+// The record kept under perf/validation/ (by the run above, or by a relayed run).
+class RecordedRun : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RecordedRun, IsThatOfAPhysicalRun) {
+    const std::string name = GetParam();
+    if (!fs::exists(record_of(name))) {
+        GTEST_SKIP() << "no record " << record_of(name);
+    }
+    std::ifstream in(record_of(name));
+    expect_physical(name, nlohmann::json::parse(in));
+}
+
+const auto full_length_cases =
+    ::testing::Values("slump-mini-2d", "slump-2d", "vfunnel", "ubox", "beam");
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
+    std::string name = info.param;
+    std::replace(name.begin(), name.end(), '-', '_');
+    return name;
+}
+INSTANTIATE_TEST_SUITE_P(Validation, FullLengthRun, full_length_cases, test_name);
+INSTANTIATE_TEST_SUITE_P(Validation, RecordedRun, full_length_cases, test_name);
 
 } // namespace
 } // namespace ecc
