@@ -40,24 +40,24 @@ void run_slump(RunContext& context) {
     const Config& c = context.config;
     const SolverSettings s = read_solver_settings(c, D);
     FlowScene<D> scene = slump_scene<D>(c, s);
-    const Real d0 = c.real("cone_bottom_diameter"), dx = s.dx;
+    const Real d0 = c.real("cone_bottom_diameter"), dx = s.dx, support = 2 * s.h;
     auto t500 = std::make_shared<FirstTime>(0.5, Reaching::at_least);
     FlowMeasurements<D> m;
     m.columns = {"spread_m", "Gamma"};
     m.sample = [=](const FlowSolver<D>& solver) {
-        const Real d = spread_diameter<D>(solver.fluid(), 0, dx);
+        const Real d = spread_diameter<D>(solver.fluid(), 0, support, dx);
         return std::vector<Real>{d, deformability_index(d, d0)};
     };
     add_step_observer<D>(
         m,
         [=](const FlowSolver<D>& solver) {
-            t500->observe(solver.time(), spread_diameter<D>(solver.fluid(), 0, dx));
+            t500->observe(solver.time(), spread_diameter<D>(solver.fluid(), 0, support, dx));
         },
         [t500](std::vector<Real>& state) { t500->save(state); },
         [t500](MeasureStateReader& state) { t500->restore(state); });
     const auto stop = watch_flow_stop<D>(m, c, scene);
     m.finish = [=](const FlowSolver<D>& solver, RunSummary& summary) {
-        const Real d = spread_diameter<D>(solver.fluid(), 0, dx);
+        const Real d = spread_diameter<D>(solver.fluid(), 0, support, dx);
         summary.indices["spread_m"] = d;
         summary.indices["Gamma"] = deformability_index(d, d0);
         if (t500->reached()) {

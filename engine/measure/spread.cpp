@@ -6,7 +6,7 @@
 namespace ecc {
 
 template <int D>
-Real spread_diameter(const Particles& p, Real plate_z, Real dx) {
+Real spread_diameter(const Particles& p, Real plate_z, Real support, Real dx) {
     constexpr int axes = D - 1; // the horizontal axes
     Real lo[axes], hi[axes];
     for (int d = 0; d < axes; ++d) {
@@ -15,7 +15,7 @@ Real spread_diameter(const Particles& p, Real plate_z, Real dx) {
     }
     bool any = false;
     for (std::size_t a = 0; a < p.size(); ++a) {
-        if (p.kind[a] == Kind::boundary || !(p.x[D - 1][a] - plate_z < 2 * dx)) {
+        if (p.kind[a] == Kind::boundary || !(p.x[D - 1][a] - plate_z < support)) {
             continue;
         }
         any = true;
@@ -34,7 +34,7 @@ Real spread_diameter(const Particles& p, Real plate_z, Real dx) {
     return sum / axes;
 }
 
-template Real spread_diameter<2>(const Particles&, Real, Real);
-template Real spread_diameter<3>(const Particles&, Real, Real);
+template Real spread_diameter<2>(const Particles&, Real, Real, Real);
+template Real spread_diameter<3>(const Particles&, Real, Real, Real);
 
 } // namespace ecc

@@ -14,6 +14,7 @@ namespace ecc {
 namespace {
 
 constexpr Real dx = 0.002;
+constexpr Real support = 2 * 1.3 * dx; // 2h at the cases' h = 1.3 dx
 
 ParticleIndex add(Particles& p, Kind kind, std::array<Real, 3> x, Real rho = 2000,
                   Real mass = 0.016, std::int32_t fibre = no_fibre) {
@@ -25,10 +26,11 @@ TEST(Spread, TwoDIsTheExtentOnThePlatePlusASpacing) {
     for (int i = 0; i <= 100; ++i) { // a bottom row from -0.1 to 0.1 at dx / 2
         add(p, Kind::mortar, {-0.1 + i * dx, 0.5 * dx, 0});
     }
-    add(p, Kind::mortar, {0.3, 0.01, 0});      // above the two spacings on the plate: not counted
+    add(p, Kind::mortar, {0.3, 2.7 * dx, 0});  // beyond the support 2h = 2.6 dx: not on the plate
     add(p, Kind::fibre, {-0.15, 1.5 * dx, 0}); // a fibre particle on the plate counts
-    EXPECT_NEAR(spread_diameter<2>(p, 0, dx), 0.1 + 0.15 + dx, 1e-12);
-    EXPECT_EQ(spread_diameter<2>(Particles(2), 0, dx), 0);
+    add(p, Kind::mortar, {0.12, 2.5 * dx, 0}); // a heap's thin edge, within the support
+    EXPECT_NEAR(spread_diameter<2>(p, 0, support, dx), 0.12 + 0.15 + dx, 1e-12);
+    EXPECT_EQ(spread_diameter<2>(Particles(2), 0, support, dx), 0);
 }
 
 TEST(Spread, ThreeDIsTheMeanOfTwoPerpendicularExtents) {
@@ -38,7 +40,7 @@ TEST(Spread, ThreeDIsTheMeanOfTwoPerpendicularExtents) {
     add(p, Kind::mortar, {0, -0.05, 0.003});
     add(p, Kind::mortar, {5, 5, 0.5}); // not on the plate
     // x extent 0.3 + dx, y extent 0.07 + dx.
-    EXPECT_NEAR(spread_diameter<3>(p, 0, dx), 0.5 * (0.3 + 0.07) + dx, 1e-12);
+    EXPECT_NEAR(spread_diameter<3>(p, 0, support, dx), 0.5 * (0.3 + 0.07) + dx, 1e-12);
 }
 
 TEST(Spread, DeformabilityIndex) {
