@@ -90,6 +90,10 @@ save)
         echo "validation-relay: $case was killed; its last periodic checkpoint saved into $record" >&2
         exit 0
     fi
+    if [[ ! $run/summary.json -nt $record/checkpoint.bin ]]; then
+        echo "validation-relay: $case: nothing new since the last save" >&2
+        exit 0
+    fi
     summary() { python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])' "$run/summary.json" "$1"; }
     status=$(summary status)
     [[ -f $record/legs.csv ]] || echo "started,saved,commit,threads,simulated_time_s,steps,status,wall_time_s" > "$record/legs.csv"
