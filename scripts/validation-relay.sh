@@ -58,18 +58,22 @@ resume)
     mkdir -p runs/relay
     if [[ -f $record/commit ]]; then
         commit=$(cat "$record/commit")
-        # A checkpoint in the run directory newer than the record's is a leg that ended
-        # without `save` (the session stopped): go on from it; otherwise from the record.
-        if [[ ! $run/checkpoint.bin -nt $record/checkpoint.bin ]]; then
-            rm -rf "$run" && mkdir -p "$run"
-            cp "$record/checkpoint.bin" "$record/config.toml" "$run/"
-        fi
-        args=(--restart "$run")
     else
-        commit=$(git rev-parse HEAD)
         [[ -z $(git status --porcelain -- engine cases CMakeLists.txt) ]] ||
             { echo "validation-relay: engine sources differ from HEAD; commit first" >&2; exit 1; }
+        commit=$(git rev-parse HEAD)
         mkdir -p "$record" && echo "$commit" > "$record/commit"
+        rm -rf "$run"
+    fi
+    # A checkpoint in the run directory newer than the record's is a leg that ended
+    # without `save` (the session stopped): go on from it; otherwise from the record's.
+    if [[ -f $record/checkpoint.bin && ! $run/checkpoint.bin -nt $record/checkpoint.bin ]]; then
+        rm -rf "$run" && mkdir -p "$run"
+        cp "$record/checkpoint.bin" "$record/config.toml" "$run/"
+    fi
+    if [[ -f $run/checkpoint.bin ]]; then
+        args=(--restart "$run")
+    else # the first leg, or one stopped before its first checkpoint
         rm -rf "$run"
         args=(--case "$case" --set viscosity_solver=implicit --set viscous_form=pair --out "$run")
     fi
