@@ -14,6 +14,7 @@
 #include "io/particle_snapshot.hpp"
 #include "io/pvd_index.hpp"
 #include "io/run_summary.hpp"
+#include "solver/progress_rate.hpp"
 #include "solver/run_checkpoint.hpp"
 
 namespace ecc {
@@ -147,6 +148,7 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
         record();
         progress.next_output = settings.output_interval;
     }
+    const ProgressRate rate(solver.time(), solver.steps());
     while (solver.time() < settings.t_end * (1 - 1e-12)) {
         solver.step();
         progress.output_is_current = false;
@@ -176,11 +178,10 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
         if (now - last_progress > std::chrono::seconds(5)) {
             last_progress = now;
             const double wall = std::chrono::duration<double>(now - start).count();
-            const double rate = solver.time() / wall;
             spdlog::info("t = {:.4g} / {:.4g} s, {:.1f} steps/s, dt = {:.3g} s ({}), ETA {:.0f} s",
-                         solver.time(), settings.t_end, solver.steps() / wall, solver.dt(),
-                         to_string(solver.limited_by()),
-                         rate > 0 ? (settings.t_end - solver.time()) / rate : 0.0);
+                         solver.time(), settings.t_end, rate.steps_per_s(solver.steps(), wall),
+                         solver.dt(), to_string(solver.limited_by()),
+                         rate.eta_s(solver.time(), settings.t_end, wall));
         }
         if (interruption_requested()) {
             spdlog::warn("step {}, t = {:.6g} s: interrupted; writing a checkpoint and a snapshot",
