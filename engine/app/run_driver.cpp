@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/plots.hpp"
 #include "io/run_summary.hpp"
 
 namespace ecc {
@@ -151,6 +152,9 @@ int run_case(const RunRequest& original) {
     summary.write(out / "summary.json");
     spdlog::info("case {}: {} in {:.3f} s; summary {}", name, summary.status, summary.wall_time_s,
                  (out / "summary.json").string());
+    if (std::filesystem::exists(out / "monitors.csv")) { // flow cases, whatever the status
+        draw_plots("plot_monitors.py", out);             // monitors.png
+    }
     if (summary.status == "interrupted") {
         return exit_interrupted;
     }

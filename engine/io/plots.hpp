@@ -1,6 +1,7 @@
 #pragma once
-// PNG plots of a command's CSV outputs, drawn by the matplotlib scripts in scripts/ (bridging.md
-// section 3: "plots of these (PNG)"). Plots are a convenience, the CSVs are the record: when the
+// PNG plots of a command's CSV outputs, drawn by the matplotlib scripts in scripts/ (a flow
+// run's monitors, the sections analysis, the bridging law: bridging.md section 3 "plots of
+// these (PNG)"). Plots are a convenience, the CSVs are the record: when the
 // interpreter, matplotlib or the script fails, one warning line is logged and the run goes on.
 #include <filesystem>
 #include <string_view>

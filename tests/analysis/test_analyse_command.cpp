@@ -1,6 +1,7 @@
 // `ecc_engine analyse` end to end on synthetic run directories (a particle snapshot and its
 // snapshots.pvd written here): exact orientation factors of known straight fibres, bad input
-// refused with exit 2 and one line naming the option or path, and the PNG plots.
+// refused with exit 2 and one line naming the option or path, and the PNG plots (also the
+// monitors' of a flow run).
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -219,6 +220,20 @@ TEST(Plots, BridgingDrawsItsCurve) {
         run_engine(dir, fmt::format("bridging --out '{}'", (dir / "bridging").string()));
     ASSERT_EQ(c.exit_status, 0) << c.err;
     expect_non_empty_png(dir / "bridging/bridging_curve.png");
+}
+
+TEST(Plots, AFlowRunDrawsItsMonitors) {
+    if (!matplotlib_available()) {
+        GTEST_SKIP() << "matplotlib is not importable by /usr/bin/python3";
+    }
+    const test::TempDir dir;
+    const Command c = run_engine(dir, fmt::format("--case dambreak-2d --set t_end=0.01 "
+                                                  "--set output_interval=0.005 --out '{}'",
+                                                  (dir / "run").string()));
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    EXPECT_EQ(c.err.find("plots:"), std::string::npos) << c.err;
+    expect_non_empty_png(dir / "run/monitors.png");
+    EXPECT_FALSE(std::filesystem::exists(dir / "run/monitors.png.partial"));
 }
 
 TEST(Plots, AFailingScriptIsOneWarningAndTheRunGoesOn) {
