@@ -12,12 +12,7 @@ import json
 import sys
 from pathlib import Path
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(f"plot_bridging.py: matplotlib is not installed for {sys.executable}")
+from plot_support import plt, save_png
 
 
 def main():
@@ -44,7 +39,7 @@ def main():
     ax.set_ylim(bottom=0)
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.savefig(out / "bridging_curve.png", dpi=120)
+    save_png(fig, out / "bridging_curve.png", dpi=120)
 
 
 if __name__ == "__main__":

@@ -4,38 +4,18 @@
 Reads RUN_DIR/monitors.csv and writes RUN_DIR/monitors.png: one panel per monitor column
 against the simulated time (`time_s`; `step` is left out, it is the time axis again). The
 engine runs this when a flow run ends, whatever its status; the CSV is the record, the PNG
-a convenience. The PNG is written under a temporary name and renamed, as the engine's own
-files are, so that a reader never sees half of it.
+a convenience.
 
 Usage: plot_monitors.py RUN_DIR
 """
-import csv
 import math
-import os
 import sys
 from pathlib import Path
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(f"plot_monitors.py: matplotlib is not installed for {sys.executable}")
+from plot_support import plt, read_columns, save_png
 
 # dt_limit's codes (README: monitors.csv)
 DT_LIMITS = {0: "acceleration", 1: "acoustic", 2: "viscous", 3: "fibre link"}
-
-
-def read_columns(path):
-    """The CSV as a dict of column name -> list of floats (NaN for an empty cell)."""
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        names = next(reader)
-        columns = {name: [] for name in names}
-        for row in reader:
-            for name, value in zip(names, row):
-                columns[name].append(float(value) if value else math.nan)
-    return columns
 
 
 def main():
@@ -65,12 +45,7 @@ def main():
         if shown:
             axes[shown[-1]][k].set_xlabel("simulated time (s)")
     fig.suptitle(f"{run.resolve().name}: monitors")
-    partial = run / "monitors.png.partial"
-    try:
-        fig.savefig(partial, dpi=100, format="png")
-        os.replace(partial, run / "monitors.png")
-    finally:  # interrupted (the engine's second signal), or a write that failed
-        partial.unlink(missing_ok=True)
+    save_png(fig, run / "monitors.png", dpi=100)
 
 
 if __name__ == "__main__":

@@ -15,29 +15,11 @@ the CSVs; the CSVs are the record.
 Usage: plot_sections.py ANALYSIS_DIR [--sections I,J,...]
 """
 import argparse
-import csv
 import json
 import sys
 from pathlib import Path
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(f"plot_sections.py: matplotlib is not installed for {sys.executable}")
-
-
-def read_columns(path):
-    """The CSV as a dict of column name -> list of floats."""
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        names = next(reader)
-        columns = {name: [] for name in names}
-        for row in reader:
-            for name, value in zip(names, row):
-                columns[name].append(float(value))
-    return columns
+from plot_support import plt, read_columns, save_png
 
 
 def chosen_sections(sections, requested):
@@ -70,8 +52,7 @@ def plot_curves(out, sections, curves, chosen):
     ax.set_ylim(bottom=0)
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small")
-    fig.savefig(out / "section_curves.png", dpi=120)
-    plt.close(fig)
+    save_png(fig, out / "section_curves.png", dpi=120)
 
 
 def plot_along_x(out, sections):
@@ -87,8 +68,7 @@ def plot_along_x(out, sections):
     bottom.set_xlabel("section position x (mm)")
     bottom.set_ylim(bottom=0)
     bottom.grid(alpha=0.3)
-    fig.savefig(out / "sections_along_x.png", dpi=120)
-    plt.close(fig)
+    save_png(fig, out / "sections_along_x.png", dpi=120)
 
 
 def plot_counts(out, sections, fibres_per_crossing):
@@ -103,8 +83,7 @@ def plot_counts(out, sections, fibres_per_crossing):
     ax.set_ylim(bottom=0)
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.savefig(out / "section_counts.png", dpi=120)
-    plt.close(fig)
+    save_png(fig, out / "section_counts.png", dpi=120)
 
 
 def plot_layers(out, layers):
@@ -115,8 +94,7 @@ def plot_layers(out, layers):
     ax.set_xlabel("fibre ratio of the layer")
     ax.set_ylabel("height z (mm)")
     ax.grid(alpha=0.3)
-    fig.savefig(out / "layers.png", dpi=120)
-    plt.close(fig)
+    save_png(fig, out / "layers.png", dpi=120)
 
 
 def plot_histograms(out, sections, histograms, chosen):
@@ -131,8 +109,7 @@ def plot_histograms(out, sections, histograms, chosen):
         ax.set_title(label(sections, i), fontsize="small")
     axes[-1, 0].set_xlabel("angle to the load axis alpha (deg)")
     axes[-1, 0].set_xlim(0, 90)
-    fig.savefig(out / "angle_histograms.png", dpi=120)
-    plt.close(fig)
+    save_png(fig, out / "angle_histograms.png", dpi=120)
 
 
 def main():
