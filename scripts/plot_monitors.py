@@ -30,7 +30,7 @@ def main():
     down = max(1, math.ceil(len(names) / across))
     fig, axes = plt.subplots(down, across, figsize=(4.2 * across, 2.6 * down),
                              layout="constrained", squeeze=False)
-    for ax, name in zip(axes.flat, names):
+    for i, (ax, name) in enumerate(zip(axes.flat, names)):
         if name == "dt_limit":
             ax.step(time, columns[name], where="post", color="tab:blue")
             ax.set_yticks(list(DT_LIMITS), list(DT_LIMITS.values()))
@@ -38,12 +38,10 @@ def main():
             ax.plot(time, columns[name], color="tab:blue")
         ax.set_title(name, fontsize="medium")
         ax.grid(alpha=0.3)
+        if i + across >= len(names):  # the lowest panel of its column
+            ax.set_xlabel("simulated time (s)")
     for ax in axes.flat[len(names):]:
         ax.set_visible(False)
-    for k in range(across):  # the lowest panel of each column
-        shown = [row for row in range(down) if row * across + k < len(names)]
-        if shown:
-            axes[shown[-1]][k].set_xlabel("simulated time (s)")
     fig.suptitle(f"{run.resolve().name}: monitors")
     save_png(fig, run / "monitors.png", dpi=100)
 
