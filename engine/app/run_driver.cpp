@@ -130,7 +130,6 @@ int run_case(const RunRequest& original) {
     clear_interruption();
     const InterruptionHandlers interruption_handlers;
 
-    spdlog::info("case {}: running into {}", name, out.string());
     const auto start = std::chrono::steady_clock::now();
     try {
         definition.run(context);

@@ -138,12 +138,16 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
         write_run_checkpoint<D>(context, solver, progress, index, monitors, measurements,
                                 context.earlier_wall_time_s + wall.count());
     };
+    // The run announces itself once its inputs are read and checked, so that a refused
+    // case or checkpoint leaves one line on stderr: the error.
     if (context.restart) {
         read_run_checkpoint<D>(context, solver, progress, index, monitors, measurements);
-        spdlog::info("restarted from {} at step {}, t = {:.6g} s",
-                     (context.out_dir / checkpoint_file_name).string(), solver.steps(),
-                     solver.time());
+        spdlog::info("case {}: running into {}, restarted from {} at step {}, t = {:.6g} s",
+                     context.config.case_name(), context.out_dir.string(), checkpoint_file_name,
+                     solver.steps(), solver.time());
     } else {
+        spdlog::info("case {}: running into {}", context.config.case_name(),
+                     context.out_dir.string());
         snapshot("");
         record();
         progress.next_output = settings.output_interval;

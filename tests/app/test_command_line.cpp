@@ -183,6 +183,25 @@ TEST_F(CommandLineTest, OverridesAndResolvedConfigRerun) {
     EXPECT_EQ(a["indices"], b["indices"]) << "same config and seed, other thread count";
 }
 
+// The run log (README: "the run log on stderr", issue 6: the progress line on stderr)
+// leaves stdout to what a command prints, so that --print-config can be redirected into a
+// case file.
+TEST_F(CommandLineTest, TheRunLogGoesToStderrAndStdoutCarriesTheCommandsOutput) {
+    const fs::path out = dir_ / "run";
+    const Result r = run("--case hydrostatic-2d --set dx=0.02 --set t_end=0.05 --threads 1 --out " +
+                         out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_NE(r.err.find("case hydrostatic-2d: running into " + out.string()), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("summary " + (out / "summary.json").string()), std::string::npos) << r.err;
+
+    const Result printed = run("--case hydrostatic-2d --print-config");
+    ASSERT_EQ(printed.status, 0) << printed.err;
+    EXPECT_EQ(printed.err, "");
+    EXPECT_NE(printed.out.find("case = 'hydrostatic-2d'"), std::string::npos) << printed.out;
+}
+
 TEST_F(CommandLineTest, BridgingSubcommand) {
     const fs::path out = dir_ / "law";
     const Result r = run("bridging --vf 0.02 --angles 0:90 --dist uniform --out " + out.string());
