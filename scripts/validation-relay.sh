@@ -66,8 +66,11 @@ resume)
         rm -rf "$run"
     fi
     # A checkpoint in the run directory newer than the record's is a leg that ended
-    # without `save` (the session stopped): go on from it; otherwise from the record's.
-    if [[ -f $record/checkpoint.bin && ! $run/checkpoint.bin -nt $record/checkpoint.bin ]]; then
+    # without `save` (the session stopped): go on from it; one equal to the record's is the
+    # last `save` on this machine: go on in that directory, its snapshots kept; otherwise
+    # from the record's alone (the engine's snapshots.pvd then lists the snapshots there).
+    if [[ -f $record/checkpoint.bin && ! $run/checkpoint.bin -nt $record/checkpoint.bin ]] &&
+        ! cmp -s "$record/checkpoint.bin" "$run/checkpoint.bin"; then
         rm -rf "$run" && mkdir -p "$run"
         cp "$record/checkpoint.bin" "$record/config.toml" "$run/"
     fi

@@ -1,8 +1,11 @@
 #include "solver/run_checkpoint.hpp"
 
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
@@ -67,9 +70,23 @@ void read_run_checkpoint(RunContext& context, FlowSolver<D>& solver, RunProgress
     in.section("snapshots");
     const auto snapshots = in.value<std::uint64_t>();
     index = PvdIndex{};
+    // A checkpoint restarted away from its snapshots (copied on its own, as
+    // scripts/validation-relay.sh carries it to another machine) indexes only the
+    // snapshots that are there, so that snapshots.pvd opens.
+    std::uint64_t missing = 0;
     for (std::uint64_t k = 0; k < snapshots; ++k) {
         const auto time = in.value<double>();
-        index.add(time, in.text());
+        const std::string file = in.text();
+        if (std::filesystem::exists(context.out_dir / file)) {
+            index.add(time, file);
+        } else {
+            ++missing;
+        }
+    }
+    if (missing > 0) {
+        spdlog::warn("--restart {}: {} of the run's {} earlier snapshots are not there; "
+                     "snapshots.pvd lists the others",
+                     context.out_dir.string(), missing, snapshots);
     }
     in.section("monitors");
     if (in.value<std::uint64_t>() != monitors.columns().size()) {

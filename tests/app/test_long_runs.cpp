@@ -1,9 +1,11 @@
 // Long runs a user can trust (issue 7), through the real executable: a run interrupted by
 // SIGINT exits 130 with status "interrupted" and a checkpoint, and `--restart` completes it
-// bit for bit as the uninterrupted run (1 and 2 threads); damaged checkpoints are refused
-// with one line and exit 2; an unwritable output directory and a full disk (a file-size
-// limit: writes fail with EFBIG) stop the run with exit 4 and leave the previous files
-// intact.
+// bit for bit as the uninterrupted run (1 and 2 threads), also from the checkpoint alone in
+// another directory (its snapshots.pvd then lists only the snapshots there); damaged
+// checkpoints are refused with one line and exit 2; an unwritable output directory and a
+// full disk (a file-size limit: writes fail with EFBIG) stop the run with exit 4 and leave
+// the previous files intact.
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +94,49 @@ TEST_F(LongRunTest, InterruptedRunRestartsBitForBitOneThread) {
 
 TEST_F(LongRunTest, InterruptedRunRestartsBitForBitTwoThreads) {
     interrupt_and_restart(2);
+}
+
+// The checkpoint restarted on its own (copied with its config.toml into an empty
+// directory, as scripts/validation-relay.sh carries a run to another machine): the run
+// ends as the uninterrupted one, and snapshots.pvd indexes only the snapshots that exist,
+// those written after the restart, each the uninterrupted run's byte for byte.
+TEST_F(LongRunTest, CheckpointRestartedAloneIndexesOnlyTheSnapshotsThere) {
+    const fs::path a = reference("a", 1);
+    const fs::path b = dir_ / "b", c = dir_ / "c";
+    ASSERT_EQ(interrupted("b", 1), 130) << slurp(dir_ / "b.err");
+    fs::create_directories(c);
+    fs::copy_file(b / "checkpoint.bin", c / "checkpoint.bin");
+    fs::copy_file(b / "config.toml", c / "config.toml");
+    const fs::path err = dir_ / "alone.err";
+    ASSERT_EQ(run({"--restart", c.string(), "--threads", "1"}, err), 0) << slurp(err);
+    EXPECT_NE(slurp(err).find("earlier snapshots are not there"), std::string::npos) << slurp(err);
+
+    // The files snapshots.pvd names, in order.
+    const auto indexed = [](const fs::path& run_dir) {
+        const std::string index = slurp(run_dir / "snapshots.pvd");
+        std::vector<std::string> files;
+        for (std::size_t at = index.find("file=\""); at != std::string::npos;
+             at = index.find("file=\"", at + 1)) {
+            const std::size_t begin = at + 6;
+            files.push_back(index.substr(begin, index.find('"', begin) - begin));
+        }
+        return files;
+    };
+    const std::vector<std::string> all = indexed(a), there = indexed(c);
+    ASSERT_FALSE(there.empty());
+    EXPECT_LT(there.size(), all.size()); // the earlier ones left out
+    EXPECT_TRUE(std::equal(there.rbegin(), there.rend(), all.rbegin())); // the last ones
+    for (const std::string& file : there) {
+        EXPECT_TRUE(fs::exists(c / file)) << file << " is indexed but missing";
+        EXPECT_TRUE(slurp(c / file) == slurp(a / file)) << file << " differs";
+    }
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(c / "snapshots")) {
+        files += entry.path().filename().string().starts_with("step_") ? 1 : 0;
+    }
+    EXPECT_EQ(there.size(), files);
+    EXPECT_EQ(slurp(c / "monitors.csv"), slurp(a / "monitors.csv"));
+    EXPECT_EQ(summary_of(c)["indices"], summary_of(a)["indices"]);
 }
 
 TEST_F(LongRunTest, DamagedCheckpointsAreRefused) {
