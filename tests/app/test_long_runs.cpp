@@ -124,7 +124,7 @@ TEST_F(LongRunTest, CheckpointRestartedAloneIndexesOnlyTheSnapshotsThere) {
     };
     const std::vector<std::string> all = indexed(a), there = indexed(c);
     ASSERT_FALSE(there.empty());
-    EXPECT_LT(there.size(), all.size()); // the earlier ones left out
+    ASSERT_LT(there.size(), all.size()); // the earlier ones left out
     EXPECT_TRUE(std::equal(there.rbegin(), there.rend(), all.rbegin())); // the last ones
     for (const std::string& file : there) {
         EXPECT_TRUE(fs::exists(c / file)) << file << " is indexed but missing";
