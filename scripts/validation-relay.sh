@@ -13,8 +13,9 @@
 #       relay record) or continue the run in runs/relay/CASE, in the background
 #   scripts/validation-relay.sh save CASE               interrupt it (the engine writes a
 #       checkpoint) and copy the restart files into perf/validation/relay/CASE/; once the
-#       run has ended with status ok, write its summary to perf/validation/CASE.json (what
-#       the ctest validation run records) and remove the relay record
+#       run has ended (status ok, or stopped: by a stability check), write its summary to
+#       perf/validation/CASE.json (what the ctest validation run records, whatever the
+#       status) and remove the relay record
 #   scripts/validation-relay.sh status CASE             the run's last monitor row
 # The run's command is the validation test's: --case CASE --set viscosity_solver=implicit
 # --set viscous_form=pair. Commit what `save` leaves under perf/validation/.
@@ -110,10 +111,12 @@ save)
         cp "$run/checkpoint.bin" "$run/config.toml" "$record/"
         echo "validation-relay: $case saved at t = $(summary simulated_time_s) s into $record; commit it" >&2
         ;;
-    ok)
+    ok | stopped:*) # the run's end: its summary is the record, as the ctest run keeps it
         cp "$run/summary.json" "perf/validation/$case.json"
         mv "$record/legs.csv" "perf/validation/$case-legs.csv"
         rm -rf "$record"
+        [[ $status == ok ]] || echo "validation-relay: $case ended with status '$status'" \
+            "(see runs/relay/$case.log; its last snapshot is in $run)" >&2
         echo "validation-relay: $case finished: perf/validation/$case.json (check it:" \
             "ctest --preset validation -R RecordedRun); commit it" >&2
         ;;
