@@ -59,6 +59,7 @@
 #include <numbers>
 
 #include "app/case_registry.hpp"
+#include "boundary/dummy_sampling.hpp"
 #include "io/csv_table.hpp"
 #include "measure/channel_profile.hpp"
 #include "measure/cross_channel_solution.hpp"
@@ -168,7 +169,8 @@ void run_channel(RunContext& context, Channel kind) {
     geometry.top_speed = ch.speed;
     const auto eos =
         TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, s.gravity, ch.height);
-    FlowScene<2> scene = periodic_channel_2d(geometry, eos, s.h);
+    const int layers = s.wall_model == WallModel::dummy ? dummy_layer_count(s.h, s.dx) : 0;
+    FlowScene<2> scene = periodic_channel_2d(geometry, eos, s.h, layers);
     scene.body_force = {ch.acceleration, 0};
 
     const auto exact = exact_profile(kind, ch, s);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/case_registry.hpp"
+#include "boundary/dummy_sampling.hpp"
 #include "boundary/wall_sampling.hpp"
 #include "measure/time_history.hpp"
 #include "scene/lattice_fill.hpp"
@@ -63,7 +64,11 @@ FlowScene<2> dambreak_scene(const Config& c, const SolverSettings& s) {
     // The column fills the lattice cells of [0, a] x [0, 2a]: its first particles sit half a
     // spacing from the walls, and its front starts at x_f = a (Z = 1).
     add_lattice_fill<2>(scene.fluid, {0, 0}, {a, height}, dx, height, eos, s.gravity);
-    scene.walls.add(sample_open_box_2d({0, 0, 0}, {4 * a, 3 * a, 0}, dx), 0);
+    scene.walls.add(
+        s.wall_model == WallModel::dummy
+            ? dummy_open_box(2, {0, 0, 0}, {4 * a, 3 * a, 0}, dx, dummy_layer_count(s.h, dx))
+            : sample_open_box_2d({0, 0, 0}, {4 * a, 3 * a, 0}, dx),
+        0);
     scene.parts.push_back({"tank", MotionSchedule::stationary()});
     const Real margin = 4 * s.h;
     scene.lower = {-margin, -margin};

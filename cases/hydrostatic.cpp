@@ -10,9 +10,11 @@
 #include <cmath>
 
 #include "app/case_registry.hpp"
+#include "boundary/dummy_sampling.hpp"
 #include "boundary/wall_sampling.hpp"
 #include "measure/hydrostatic_pressure.hpp"
 #include "scene/lattice_fill.hpp"
+#include "scene/scene_geometry.hpp"
 #include "solver/flow_run.hpp"
 
 namespace ecc {
@@ -49,22 +51,28 @@ FlowScene<D> hydrostatic_scene(const Config& c, const SolverSettings& s) {
     const Real dx = s.dx;
     FlowScene<D> scene;
     scene.fill_bottom = 0;
-    // The lattice starts one spacing from each wall; the top particle is at `fill`, the
-    // free surface half a spacing above it.
-    const Real surface = std::floor(fill / dx + 1e-9) * dx + 0.5 * dx;
+    const bool dummy = s.wall_model == WallModel::dummy;
+    // Repulsive walls: the lattice starts one spacing from each wall; the top particle is at
+    // `fill`, the free surface half a spacing above it. Dummy walls: the lattice fills the
+    // tank's cells from its walls (walls.md section 1: fluid and wall tile space), to the
+    // whole number of rows nearest `fill`, the surface on the top row's upper face.
+    const Real surface =
+        dummy ? lattice_height(fill, dx) : std::floor(fill / dx + 1e-9) * dx + 0.5 * dx;
     scene.fill_height = surface;
     const auto eos =
         TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, s.gravity, surface);
     std::array<Real, D> lower, upper;
-    lower.fill(0.5 * dx);
-    upper.fill(width - 0.5 * dx);
+    lower.fill(dummy ? 0 : 0.5 * dx);
+    upper.fill(dummy ? width : width - 0.5 * dx);
     upper[D - 1] = surface;
     add_lattice_fill<D>(scene.fluid, lower, upper, dx, surface, eos, s.gravity);
 
     Vec3 box_lower{0, 0, 0}, box_upper{width, width, width};
     box_upper[D - 1] = tank;
-    const auto samples = D == 2 ? sample_open_box_2d(box_lower, box_upper, dx)
-                                : sample_open_box_3d(box_lower, box_upper, dx);
+    const auto samples =
+        dummy    ? dummy_open_box(D, box_lower, box_upper, dx, dummy_layer_count(s.h, dx))
+        : D == 2 ? sample_open_box_2d(box_lower, box_upper, dx)
+                 : sample_open_box_3d(box_lower, box_upper, dx);
     scene.walls.add(samples, 0);
     scene.parts.push_back({"tank", MotionSchedule::stationary()});
 

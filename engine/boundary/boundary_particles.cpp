@@ -30,6 +30,7 @@ void BoundaryParticles::add(std::span<const BoundarySample> samples, PartId part
         for (int slot = 0; slot < 2 * tangent_count(); ++slot) {
             spacing[slot].push_back(s.spacing[slot]);
         }
+        depth.push_back(s.depth);
         part.push_back(part_id);
         acting.push_back(1);
     }

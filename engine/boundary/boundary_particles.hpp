@@ -40,6 +40,7 @@ struct BoundarySample {
     Vec3 tangent1{};
     Vec3 tangent2{};
     std::array<Real, 4> spacing{};
+    Real depth = 0; // a dummy's distance behind its face (boundary/dummy_sampling.hpp), m
 };
 
 class BoundaryParticles {
@@ -78,6 +79,7 @@ public:
         for (int s = 0; s < 2 * tangent_count(); ++s) {
             f(spacing[s]);
         }
+        f(depth);
         f(part);
         f(acting);
     }
@@ -89,6 +91,7 @@ public:
     AlignedVector<Real> tangent1[3];
     AlignedVector<Real> tangent2[3]; // 3D only
     AlignedVector<Real> spacing[4];  // slots as spacing_slot(); 2D uses 0 and 1
+    AlignedVector<Real> depth;       // dummies: the distance behind their face; surface: 0
     AlignedVector<PartId> part;
     AlignedVector<Real> acting; // 1 or 0, multiplies the wall force
 

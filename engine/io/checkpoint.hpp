@@ -27,7 +27,7 @@
 
 namespace ecc {
 
-inline constexpr std::uint32_t checkpoint_format_version = 1;
+inline constexpr std::uint32_t checkpoint_format_version = 2; // 2: boundary depth
 inline constexpr std::string_view checkpoint_file_name = "checkpoint.bin";
 
 // CRC-32 (zlib) of a text: the case hash of a resolved configuration.

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -39,6 +40,22 @@ public:
     // the same grid), with cut-off `radius` (support + skin), from the grids' build
     // positions.
     void build(const CellGrid<D>& owner_grid, const CellGrid<D>& other_grid, Real radius);
+    // The same, keeping only the pairs within `radius` that accept(a, b, shift) also takes
+    // (a of the owners, b of the others, shift as the entries'), at the build positions.
+    template <class Accept>
+    void build(const CellGrid<D>& owner_grid, const CellGrid<D>& other_grid, Real radius,
+               const Accept& accept);
+
+    // An empty list for `owners` particles (each with no neighbour): the list of a set
+    // that a run does not use (the repulsive walls' with dummy walls, and back).
+    void clear(std::size_t owners) {
+        start_.assign(owners + 1, 0);
+        index_.clear();
+        for (auto& s : shift_) {
+            s.clear();
+        }
+        shifted_ = false;
+    }
 
     std::size_t owner_count() const { return start_.empty() ? 0 : start_.size() - 1; }
     // Entries start(a) .. start(a + 1) - 1 are a's neighbours.
@@ -51,8 +68,9 @@ public:
     const Real* shifts(int d) const { return shift_[d].data(); }
 
 private:
-    template <bool Fill>
-    void walk(const CellGrid<D>& owner_grid, const CellGrid<D>& other_grid, Real radius);
+    template <bool Fill, class Accept>
+    void walk(const CellGrid<D>& owner_grid, const CellGrid<D>& other_grid, Real radius,
+              const Accept& accept);
 
     std::vector<std::size_t> start_;
     AlignedVector<ParticleIndex> index_;
@@ -63,13 +81,20 @@ private:
 template <int D>
 void NeighbourList<D>::build(const CellGrid<D>& owner_grid, const CellGrid<D>& other_grid,
                              Real radius) {
+    build(owner_grid, other_grid, radius, nullptr);
+}
+
+template <int D>
+template <class Accept>
+void NeighbourList<D>::build(const CellGrid<D>& owner_grid, const CellGrid<D>& other_grid,
+                             Real radius, const Accept& accept) {
     const std::size_t n = owner_grid.build_positions(0).size();
     shifted_ = false;
     for (int d = 0; d < D; ++d) {
         shifted_ = shifted_ || owner_grid.periodic()[d];
     }
     start_.assign(n + 1, 0);
-    walk<false>(owner_grid, other_grid, radius); // start_[a + 1] = a's count
+    walk<false>(owner_grid, other_grid, radius, accept); // start_[a + 1] = a's count
     for (std::size_t a = 0; a < n; ++a) {
         start_[a + 1] += start_[a];
     }
@@ -77,13 +102,14 @@ void NeighbourList<D>::build(const CellGrid<D>& owner_grid, const CellGrid<D>& o
     for (int d = 0; d < D; ++d) {
         shift_[d].resize(shifted_ ? start_[n] : 0);
     }
-    walk<true>(owner_grid, other_grid, radius);
+    walk<true>(owner_grid, other_grid, radius, accept);
 }
 
 template <int D>
-template <bool Fill>
+template <bool Fill, class Accept>
 void NeighbourList<D>::walk(const CellGrid<D>& owner_grid, const CellGrid<D>& other_grid,
-                            Real radius) {
+                            Real radius, const Accept& accept) {
+    constexpr bool filtered = !std::is_same_v<Accept, std::nullptr_t>;
     using Batch = simd::RealBatch;
     constexpr std::size_t lanes = simd::lanes;
     const Real radius2 = radius * radius;
@@ -131,7 +157,11 @@ void NeighbourList<D>::walk(const CellGrid<D>& owner_grid, const CellGrid<D>& ot
                                 }
                                 (r2 <= Batch(radius2)).store_aligned(inside);
                                 for (std::size_t l = 0; l < lanes; ++l) {
-                                    keep(static_cast<ParticleIndex>(b + l), inside[l]);
+                                    const auto k = static_cast<ParticleIndex>(b + l);
+                                    if constexpr (filtered) {
+                                        inside[l] = inside[l] && accept(a, k, s);
+                                    }
+                                    keep(k, inside[l]);
                                 }
                             }
                             for (; b != end; ++b) {
@@ -140,7 +170,11 @@ void NeighbourList<D>::walk(const CellGrid<D>& owner_grid, const CellGrid<D>& ot
                                     const Real r = (xa[d][a] - s[d]) - xb[d][b];
                                     r2 = std::fma(r, r, r2);
                                 }
-                                keep(b, r2 <= radius2);
+                                bool in = r2 <= radius2;
+                                if constexpr (filtered) {
+                                    in = in && accept(a, b, s);
+                                }
+                                keep(b, in);
                             }
                         });
                     if constexpr (Fill) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "boundary/dummy_sampling.hpp"
+
 namespace ecc {
 
 namespace {
@@ -32,12 +34,18 @@ SceneGeometry<D> funnel_mould_geometry(const FunnelMould& c, Real dx) {
     PartSamples lid_part{"lid", c.lid.schedule(down, 4 * dx), {}};
     if constexpr (D == 2) {
         mould.samples = sample_open_box_2d({0, 0, 0}, {c.mould_length, lid, 0}, dx);
+        mould.dummies = [=](int layers) {
+            return dummy_open_box(2, {0, 0, 0}, {c.mould_length, lid, 0}, dx, layers);
+        };
         append(funnel.samples, sample_segment({x0, lid, 0}, {x0, funnel_top, 0}, dx, {1, 0, 0}));
         append(funnel.samples, sample_segment({x1, lid, 0}, {x1, funnel_top, 0}, dx, {-1, 0, 0}));
         lid_part.samples = sample_segment({x0, lid, 0}, {x1, lid, 0}, dx, {0, 1, 0});
     } else {
         const Real y0 = 0.5 * (c.mould_width - c.funnel_width), y1 = y0 + c.funnel_width;
         mould.samples = sample_open_box_3d({0, 0, 0}, {c.mould_length, c.mould_width, lid}, dx);
+        mould.dummies = [=](int layers) {
+            return dummy_open_box(3, {0, 0, 0}, {c.mould_length, c.mould_width, lid}, dx, layers);
+        };
         append(funnel.samples,
                sample_axis_aligned_rectangle(0, 1, {x0, y0, lid}, {x0, y1, funnel_top}, dx));
         append(funnel.samples,

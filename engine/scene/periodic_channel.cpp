@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "boundary/dummy_sampling.hpp"
 #include "scene/lattice_fill.hpp"
 
 namespace ecc {
@@ -26,14 +27,17 @@ std::vector<BoundarySample> plate(Real z, Real normal_z, const ChannelGeometry& 
 } // namespace
 
 FlowScene<2> periodic_channel_2d(const ChannelGeometry& c, const TaitEquationOfState& eos,
-                                 Real smoothing_length) {
+                                 Real smoothing_length, int dummy_layers) {
     FlowScene<2> scene;
     scene.fill_bottom = 0;
     scene.fill_height = c.height;
     add_lattice_fill<2>(scene.fluid, {0, 0}, {c.length, c.height}, c.dx, c.height, eos, 0.0);
     const long columns = static_cast<long>(c.length / c.dx + 0.5);
-    scene.walls.add(plate(0, 1, c, columns), 0);
-    scene.walls.add(plate(c.height, -1, c, columns), 1);
+    auto wall = [&](const std::vector<BoundarySample>& surface) {
+        return dummy_layers > 0 ? ecc::dummy_layers(surface, c.dx, dummy_layers) : surface;
+    };
+    scene.walls.add(wall(plate(0, 1, c, columns)), 0);
+    scene.walls.add(wall(plate(c.height, -1, c, columns)), 1);
     scene.parts.push_back({"bottom_plate", MotionSchedule::stationary()});
     scene.parts.push_back({"top_plate", c.top_speed == 0
                                             ? MotionSchedule::stationary()

@@ -18,8 +18,9 @@ struct ChannelGeometry {
 };
 
 // The scene of a channel at uniform density rho0 (no gravity across it); body_force is
-// left at zero for the case to set.
+// left at zero for the case to set. dummy_layers > 0: each plate is that many rows of dummy
+// particles behind it (boundary/dummy_sampling.hpp) instead of one row on it.
 FlowScene<2> periodic_channel_2d(const ChannelGeometry& channel, const TaitEquationOfState& eos,
-                                 Real smoothing_length);
+                                 Real smoothing_length, int dummy_layers = 0);
 
 } // namespace ecc

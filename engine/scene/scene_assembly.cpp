@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "boundary/dummy_sampling.hpp"
 #include "scene/lattice_fill.hpp"
 
 namespace ecc {
@@ -21,12 +22,18 @@ FlowScene<D> assemble_flow_scene(const SceneGeometry<D>& geometry, const SolverS
                                  const std::optional<FibreParameters>& fibres, std::uint64_t seed) {
     FlowScene<D> scene;
     std::array<Real, D> lower = geometry.fill.lower, upper = geometry.fill.upper;
+    const int layers = dummy_layer_count(s.h, s.dx);
     for (const PartSamples& part : geometry.parts) {
         const auto id = static_cast<PartId>(scene.parts.size());
         scene.parts.push_back({part.name, part.motion});
-        scene.walls.add(part.samples, id);
+        std::vector<BoundarySample> samples = part.samples;
+        if (s.wall_model == WallModel::dummy) {
+            samples =
+                part.dummies ? part.dummies(layers) : dummy_layers(part.samples, s.dx, layers);
+        }
+        scene.walls.add(samples, id);
         const Vec3 moved = final_offset(part.motion);
-        for (const BoundarySample& b : part.samples) {
+        for (const BoundarySample& b : samples) {
             for (int d = 0; d < D; ++d) {
                 const Real start = b.position[d], end = b.position[d] + moved[d];
                 lower[d] = std::min({lower[d], start, end});

@@ -14,7 +14,9 @@ namespace ecc {
 
 // The domain is the box around every boundary particle over its whole motion and the fill
 // region, widened by 4h on every side (a particle leaving it stops the run).
-// `fibres`: none for a mortar-only fill. Fibres are drawn with `seed` (fibre_generation.hpp).
+// With wall_model = dummy every part's surface becomes dummy layers (an open box its lattice
+// shell). `fibres`: none for a mortar-only fill. Fibres are drawn with `seed`
+// (fibre_generation.hpp).
 template <int D>
 FlowScene<D> assemble_flow_scene(const SceneGeometry<D>& geometry, const SolverSettings& settings,
                                  const std::optional<FibreParameters>& fibres, std::uint64_t seed);

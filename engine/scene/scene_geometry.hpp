@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,14 @@
 
 namespace ecc {
 
+// A part's wetted surface, and how its dummy walls are made (boundary/dummy_sampling.hpp):
+// by `dummies(layers)` where the builder knows the solid (an open box's shell, the bars'
+// rings), else by extruding the surface samples.
 struct PartSamples {
     std::string name;
     MotionSchedule motion = MotionSchedule::stationary();
     std::vector<BoundarySample> samples;
+    std::function<std::vector<BoundarySample>(int layers)> dummies{};
 };
 
 template <int D>

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "boundary/dummy_sampling.hpp"
+
 namespace ecc {
 
 namespace {
@@ -25,7 +27,9 @@ SceneGeometry<3> u_box_geometry(const UBox& u, Real dx) {
     const Real l = u.chamber_length, t = u.partition, w = u.width, opening = u.opening_height;
     SceneGeometry<3> g;
     PartSamples box{"box", MotionSchedule::stationary(),
-                    sample_open_box_3d({0, 0, 0}, {2 * l + t, w, u.height}, dx)};
+                    sample_open_box_3d({0, 0, 0}, {2 * l + t, w, u.height}, dx), [=](int layers) {
+                        return dummy_open_box(3, {0, 0, 0}, {2 * l + t, w, u.height}, dx, layers);
+                    }};
     PartSamples partition{"partition", MotionSchedule::stationary(), {}};
     append(partition.samples,
            sample_axis_aligned_rectangle(0, -1, {l, 0, opening}, {l, w, u.height}, dx));
@@ -38,10 +42,18 @@ SceneGeometry<3> u_box_geometry(const UBox& u, Real dx) {
     g.parts = {std::move(box), std::move(partition), std::move(gate)};
     if (u.bar_count > 0) {
         PartSamples bars{"bars", MotionSchedule::stationary(), {}};
+        const Real radius = 0.5 * u.bar_diameter;
         for (const auto& c : u.bar_centres()) {
-            append(bars.samples, sample_vertical_cylinder({c[0], c[1], 0}, 0.5 * u.bar_diameter,
-                                                          opening, dx, SurfaceFacing::outward));
+            append(bars.samples, sample_vertical_cylinder({c[0], c[1], 0}, radius, opening, dx,
+                                                          SurfaceFacing::outward));
         }
+        bars.dummies = [=, centres = u.bar_centres()](int layers) {
+            std::vector<BoundarySample> out;
+            for (const auto& c : centres) {
+                append(out, dummy_vertical_cylinder({c[0], c[1], 0}, radius, opening, dx, layers));
+            }
+            return out;
+        };
         g.parts.push_back(std::move(bars));
     }
 

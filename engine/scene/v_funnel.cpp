@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "boundary/dummy_sampling.hpp"
+
 namespace ecc {
 
 namespace {
@@ -38,8 +40,11 @@ SceneGeometry<3> v_funnel_geometry(const VFunnel& f, Real dx) {
     PartSamples lid{"lid", f.lid.schedule({0, 0, -1}, 4 * dx),
                     sample_axis_aligned_rectangle(2, 1, {-wo, -yd, z_lid}, {wo, yd, z_lid}, dx)};
     const Real cl = 0.5 * f.container_length, cw = 0.5 * f.container_width;
-    PartSamples container{"container", MotionSchedule::stationary(),
-                          sample_open_box_3d({-cl, -cw, 0}, {cl, cw, f.container_height}, dx)};
+    PartSamples container{
+        "container", MotionSchedule::stationary(),
+        sample_open_box_3d({-cl, -cw, 0}, {cl, cw, f.container_height}, dx), [=](int layers) {
+            return dummy_open_box(3, {-cl, -cw, 0}, {cl, cw, f.container_height}, dx, layers);
+        }};
     g.parts = {std::move(funnel), std::move(lid), std::move(container)};
 
     const auto across_x = centred_cells(-wt, wt, dx);

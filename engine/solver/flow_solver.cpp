@@ -73,6 +73,20 @@ ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, R
 }
 
 template <int D>
+DensityDiffusionTerm density_diffusion(const SolverSettings& s, const TaitEquationOfState& eos) {
+    DensityDiffusionTerm term;
+    if (s.density_diffusion == DensityDiffusion::none) {
+        return term;
+    }
+    term.coefficient = s.density_diffusion_delta * 2 * s.h * eos.c0();
+    term.hydrostatic = s.density_diffusion == DensityDiffusion::fourtakas ? 1 : 0;
+    term.rho0 = eos.rho0();
+    term.rho0_g_over_b = eos.rho0() * s.gravity / eos.stiffness();
+    term.eta2 = 0.01 * s.h * s.h;
+    return term;
+}
+
+template <int D>
 Real kernel_at(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& k, Real r) {
     return std::visit([r](const auto& w) { return w.value(r); }, k);
 }
@@ -124,27 +138,38 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
             settings.neighbour_skin * 2 * settings.h, scene_.periodic),
       wall_grid_(to_point<D>(scene_.lower), to_point<D>(scene_.upper), 2 * settings.h,
                  settings.neighbour_skin * 2 * settings.h, scene_.periodic),
-      wall_reach_(models_.wall.reach(scene_.walls)) {
+      wall_reach_(models_.wall.reach(scene_.walls)),
+      dummy_mass_(settings.material.density * std::pow(settings.dx, D)),
+      diffusion_(density_diffusion<D>(settings, models_.eos)) {
     // The passes for this run's kernel, correction and viscous term, instantiated once.
     std::visit(
         [&](const auto& w) {
             using Kernel = std::decay_t<decltype(w)>;
             auto bind = [&]<KernelCorrection C, ViscousTerm V>() {
                 passes_ = [this, w] {
+                    const DummyNeighbours<D> dummies{dummy_neighbours_, dummy_walls_.neighbours(),
+                                                     dummy_walls_.terms()};
                     {
+                        // The dummies' extrapolation is timed with pass 1, which it precedes.
                         ScopedPhase timed(phase_times_, Phase::gradient_pass);
+                        if (settings_.wall_model == WallModel::dummy) {
+                            dummy_walls_.extrapolate(scene_.walls, dummy_sources_, packed_,
+                                                     scene_.fluid.p, w, models_.eos,
+                                                     scene_.body_force, dummy_mass_);
+                        }
                         std::visit(
                             [&](const auto& law) {
                                 gradient_pass<D, Kernel, C>(scene_.fluid, fields_, grid_,
-                                                            neighbours_, packed_, w, law,
-                                                            force_terms_);
+                                                            neighbours_, packed_, dummies,
+                                                            diffusion_, w, law, force_terms_);
                             },
                             rheology_);
                     }
                     ScopedPhase timed(phase_times_, Phase::force_pass);
                     force_pass<D, Kernel, C, V>(scene_.fluid, fields_, grid_, neighbours_, packed_,
-                                                force_terms_, wall_neighbours_, packed_walls_, w,
-                                                models_, pair_rate_, viscous_coefficients_);
+                                                force_terms_, wall_neighbours_, packed_walls_,
+                                                dummies, w, models_, pair_rate_,
+                                                viscous_coefficients_);
                 };
             };
             auto bind_viscous = [&]<KernelCorrection C>() {
@@ -191,9 +216,40 @@ void FlowSolver<D>::build_neighbour_lists() {
 // are support + skin wide, so beyond that distance (where only the corners of a
 // footprint, psi near 2h and |xi| near a spacing, still push, and barely) a boundary
 // particle is in the list only if its cell is adjacent, as it was in a walk over the cells.
+// With dummy walls the dummies are neighbours within the support, both ways (the fluid's
+// dummies for the passes, each dummy's fluid for its extrapolation), and the repulsive
+// wall's list is empty; with repulsive walls the dummies' lists are. A fluid particle and
+// a dummy are neighbours only if the fluid particle is in front of the dummy's face
+// ((x_f - x_w) . n_w > depth_w, walls.md section 1): a thin solid sampled on both faces
+// (the U-box's partition), whose layers reach through it, then passes no pressure.
 template <int D>
 void FlowSolver<D>::build_wall_neighbour_list() {
-    wall_neighbours_.build(grid_, wall_grid_, wall_reach_ + wall_grid_.skin());
+    const Real radius = grid_.support() + grid_.skin();
+    if (settings_.wall_model == WallModel::dummy) {
+        const BoundaryParticles& walls = scene_.walls;
+        auto in_front = [&](ParticleIndex f, ParticleIndex w, const std::array<Real, D>& shift,
+                            Real sign) { // sign: +1 for (x_f - x_w), -1 for (x_w - x_f)
+            Real side = 0;
+            for (int d = 0; d < D; ++d) {
+                const Real r = grid_.build_positions(d)[f] - wall_grid_.build_positions(d)[w];
+                side += (sign > 0 ? r - shift[d] : r + shift[d]) * walls.normal[d][w];
+            }
+            return side > walls.depth[w];
+        };
+        wall_neighbours_.clear(scene_.fluid.size());
+        dummy_neighbours_.build(grid_, wall_grid_, radius,
+                                [&](ParticleIndex f, ParticleIndex w, const auto& shift) {
+                                    return in_front(f, w, shift, 1);
+                                });
+        dummy_sources_.build(wall_grid_, grid_, radius,
+                             [&](ParticleIndex w, ParticleIndex f, const auto& shift) {
+                                 return in_front(f, w, shift, -1);
+                             });
+    } else {
+        wall_neighbours_.build(grid_, wall_grid_, wall_reach_ + wall_grid_.skin());
+        dummy_neighbours_.clear(scene_.fluid.size());
+        dummy_sources_.clear(scene_.walls.size());
+    }
 }
 
 template <int D>
@@ -459,6 +515,7 @@ template <int D>
 std::optional<Instability> FlowSolver<D>::check_stability() const {
     StabilityLimits limits;
     limits.rho0 = settings_.material.density;
+    limits.spacing = settings_.dx;
     if (auto problem = ecc::check_stability<D>(scene_.fluid, limits, scene_.lower, scene_.upper,
                                                scene_.walls, wall_grid_)) {
         return problem;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <variant>
 
+#include "boundary/dummy_walls.hpp"
 #include "boundary/packed_walls.hpp"
 #include "core/phase_times.hpp"
 #include "neighbours/cell_grid.hpp"
@@ -28,6 +29,7 @@
 #include "solver/solver_settings.hpp"
 #include "solver/stability_check.hpp"
 #include "solver/viscous_system.hpp"
+#include "sph/density_diffusion.hpp"
 #include "sph/kernels.hpp"
 #include "sph/rheology.hpp"
 #include "time/time_step.hpp"
@@ -80,8 +82,14 @@ public:
     const CellGrid<D>& fluid_grid() const { return grid_; }
     // The fluid's neighbour list (pairs within support + skin at the last build).
     const NeighbourList<D>& fluid_neighbours() const { return neighbours_; }
-    // The fluid's boundary neighbours (within the wall force's reach + skin).
+    // The fluid's boundary neighbours (within the wall force's reach + skin; empty with
+    // dummy walls).
     const NeighbourList<D>& wall_neighbours() const { return wall_neighbours_; }
+    // With dummy walls: the fluid's dummies, and each dummy's fluid neighbours (within
+    // support + skin; both empty with repulsive walls); the dummies' extrapolated state.
+    const NeighbourList<D>& dummy_neighbours() const { return dummy_neighbours_; }
+    const NeighbourList<D>& dummy_sources() const { return dummy_sources_; }
+    const DummyWalls<D>& dummy_walls() const { return dummy_walls_; }
     // With the implicit viscous step: its coefficients from the last evaluation's pass 2.
     const ViscousCoefficients<D>& viscous_coefficients() const { return viscous_coefficients_; }
     const PackedForceTerms<D>& force_terms() const { return force_terms_; }
@@ -124,10 +132,15 @@ private:
     ForceModels<D> models_;
     CellGrid<D> grid_;
     CellGrid<D> wall_grid_;
-    Real wall_reach_;                       // WallForceModel::reach of the walls
-    NeighbourList<D> neighbours_;           // fluid-fluid pairs within support + skin
-    NeighbourList<D> wall_neighbours_;      // fluid-wall pairs within wall_reach_ + skin
-    PackedWalls<D> packed_walls_;           // the walls' fields for the wall loops, per evaluation
+    Real wall_reach_;                   // WallForceModel::reach of the walls
+    NeighbourList<D> neighbours_;       // fluid-fluid pairs within support + skin
+    NeighbourList<D> wall_neighbours_;  // fluid-wall pairs within wall_reach_ + skin
+    PackedWalls<D> packed_walls_;       // the walls' fields for the wall loops, per evaluation
+    NeighbourList<D> dummy_neighbours_; // fluid-dummy pairs within support + skin
+    NeighbourList<D> dummy_sources_;    // dummy-fluid pairs within support + skin
+    DummyWalls<D> dummy_walls_;         // the dummies' p, rho, v*, per evaluation
+    Real dummy_mass_;                   // rho0 dx^D
+    DensityDiffusionTerm diffusion_;
     pair_loop::PackedNeighbours<D> packed_; // the passes' neighbour fields, per evaluation
     PackedForceTerms<D> force_terms_;       // pass 1's results for pass 2, per evaluation
     std::function<void()> passes_;          // the instantiation for the run's kernel and correction

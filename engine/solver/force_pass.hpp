@@ -15,9 +15,17 @@
 // particle's volume, model.md section 5, while they sit r0_f = dx/2 or closer apart): with
 // eps = 0.5 such a particle then moved against its own velocity relative to its neighbours,
 // which turns a stretched fibre link into a growing mode (the U-box's 35-100 m/s spikes).
-// Boundary particles act only through f_wall (repulsion and friction, boundary/wall_force),
-// summed over a's entries in the fluid-to-wall neighbour list, their fields read from
-// packed rows (boundary/packed_walls.hpp).
+// Repulsive boundary particles act only through f_wall (repulsion and friction,
+// boundary/wall_force), summed over a's entries in the fluid-to-wall neighbour list, their
+// fields read from packed rows (boundary/packed_walls.hpp).
+// Dummy walls (walls.md section 1, boundary/dummy_walls.hpp) are neighbours w from their
+// own list: the pressure term m_w (P_a/rho_a^2 + P_w/rho_w^2 + Pi_aw + T_aw) grad_a W~ with
+// the a side's correction for both sides (a dummy has no L_w), Pi at the wall's own
+// velocity, and the viscous term in the pair form at v*_w with mu_w = mu_a, whatever
+// viscous_form (walls.md: "the pair viscosity"); with the implicit step that coupling goes
+// into the wall slots of its coefficients (known velocity v*_w, frozen at the evaluation:
+// the system stays symmetric). XSPH takes fluid neighbours only. With one wall model the
+// other's list is empty.
 // A neighbour's P_b/rho_b^2, tau_b/rho_b^2 and mu_eff,b come from its row of the pass-2
 // terms that pass 1 wrote (solver/force_terms.hpp).
 //
@@ -94,8 +102,9 @@ template <int D, class Kernel, KernelCorrection Correction, ViscousTerm Viscous>
 void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                 const NeighbourList<D>& neighbours, const pair_loop::PackedNeighbours<D>& packed,
                 const PackedForceTerms<D>& terms, const NeighbourList<D>& wall_neighbours,
-                const PackedWalls<D>& walls, const Kernel& w, const ForceModels<D>& m,
-                AlignedVector<Real>& pair_rate, ViscousCoefficients<D>& implicit) {
+                const PackedWalls<D>& walls, const DummyNeighbours<D>& dummies, const Kernel& w,
+                const ForceModels<D>& m, AlignedVector<Real>& pair_rate,
+                ViscousCoefficients<D>& implicit) {
     using pair_loop::Batch;
     using pair_loop::load;
     using pair_loop::total;
@@ -214,6 +223,51 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                                                          m.viscosity.pair_rate(v_dot_r, r2), T(0)));
             });
 
+        // Dummy walls: the a side's gradient sum, their b side and viscous term.
+        std::array<Batch, D> dummy_gradient, dummy_side, dummy_viscous, dummy_pull;
+        for (auto* sum : {&dummy_gradient, &dummy_side, &dummy_viscous, &dummy_pull}) {
+            sum->fill(Batch(Real(0)));
+        }
+        Batch dummy_coupling(Real(0));
+        pair_loop::for_each_neighbour(
+            dummies.list, a, [&](const pair_loop::Gathered& k, const auto& shift) {
+                using T = pair_loop::Batch;
+                const auto nw = pair_loop::load_fields<T>(dummies.rows, k);
+                const auto tw = pair_loop::load_row<typename DummyTerms<D>::template Fields<T>>(
+                    dummies.terms, k);
+                std::array<T, D> r;
+                T r2(0), v_dot_r(0);
+                for (int d = 0; d < D; ++d) {
+                    r[d] = T(xa[d] - shift[d]) - nw.x[d];
+                    r2 = r2 + r[d] * r[d];
+                    v_dot_r = v_dot_r + (T(va[d]) - tw.wall_velocity[d]) * r[d];
+                }
+                const T distance = xsimd::sqrt(r2);
+                const T kernel = w.value(distance);
+                const T factor = w.gradient_factor(distance);
+                const T mass = nw.mass;
+                const T pi = m.viscosity.pi(v_dot_r, r2, T(c_a), m.eos.sound_speed(nw.rho),
+                                            T(rho_a), nw.rho);
+                const T tensile = m.tensile.pair_term(
+                    kernel, T(tensile_a),
+                    T(m.tensile_weight) *
+                        TensileCorrection::particle_coefficient(tw.pressure_term));
+                const T b_term = tw.pressure_term + pi + tensile;
+                const T coupling = mass * pair_viscous_coupling(T(own.mu_eff), T(own.mu_eff),
+                                                                T(rho_a), nw.rho, factor, r2, eta2);
+                for (int d = 0; d < D; ++d) {
+                    const T g = factor * r[d];
+                    dummy_gradient[d] = dummy_gradient[d] + mass * g;
+                    dummy_side[d] = dummy_side[d] - mass * b_term * g;
+                    dummy_viscous[d] = dummy_viscous[d] + coupling * (nw.v[d] - T(va[d]));
+                    dummy_pull[d] = dummy_pull[d] + coupling * nw.v[d];
+                }
+                dummy_coupling = dummy_coupling + coupling;
+                batch_sums.pair_rate = xsimd::max(
+                    batch_sums.pair_rate,
+                    simd::select(r2 < T(support2), m.viscosity.pair_rate(v_dot_r, r2), T(0)));
+            });
+
         // The a-side correction: L_a, or the scalar 1/S_a (shepard) or 1 (none).
         using Vector = Eigen::Matrix<Real, D, 1>;
         using Matrix = Eigen::Matrix<Real, D, D>;
@@ -252,6 +306,18 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         }
         Vector acceleration =
             -own.pressure_term * corrected + viscous - a_share * (l * pair_sum) + b_side;
+        if (dummies.list.start(a + 1) != dummies.list.start(a)) {
+            Vector dummy_a_side, dummy_b_side, dummy_shear;
+            for (int i = 0; i < D; ++i) {
+                dummy_a_side(i) = total(dummy_gradient[i]);
+                dummy_b_side(i) = total(dummy_side[i]);
+                dummy_shear(i) = total(dummy_viscous[i]);
+            }
+            acceleration += l * (dummy_b_side - own.pressure_term * dummy_a_side);
+            if constexpr (!implicit_viscous) {
+                acceleration += dummy_shear;
+            }
+        }
 
         // Walls: a's boundary neighbours (the wall list; exactly 0 from those beyond reach).
         WallForceTarget<D> target;
@@ -279,11 +345,12 @@ void force_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                     }
                 }
             });
-        if constexpr (implicit_viscous) {
+        if constexpr (implicit_viscous) { // the repulsive wall's friction or the dummies'
             implicit.pair_sum[a] = total(batch_pair_sum);
-            implicit.friction[a] = p.mass[a] * total(friction_sum);
+            implicit.friction[a] = p.mass[a] * (total(friction_sum) + total(dummy_coupling));
             for (int d = 0; d < D; ++d) {
-                implicit.friction_pull[d][a] = p.mass[a] * total(friction_pull[d]);
+                implicit.friction_pull[d][a] =
+                    p.mass[a] * (total(friction_pull[d]) + total(dummy_pull[d]));
             }
         }
 

@@ -10,16 +10,24 @@
 // b, so the raw sums are gathered and L_a applied once per particle. Then the shear rate,
 // mu_eff from the rheology law, and the viscous stress tau = mu_eff E (model.md section 2),
 // which goes with P_a/rho_a^2 into a's row of the pass-2 terms (solver/force_terms.hpp).
+//
+// Dummy walls (walls.md section 1) are neighbours b as the fluid's are, from their own
+// list and rows (boundary/dummy_walls.hpp: V_w = m_w / rho_w, the velocity v*_w), in every
+// sum above; with repulsive walls their list is empty. Density diffusion
+// (sph/density_diffusion.hpp) adds to the continuity equation, over fluid and fibre
+// neighbours only.
 #include <array>
 #include <cmath>
 
 #include <Eigen/Dense>
 
+#include "boundary/dummy_walls.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
 #include "solver/fluid_fields.hpp"
 #include "solver/force_terms.hpp"
 #include "solver/solver_settings.hpp"
+#include "sph/density_diffusion.hpp"
 #include "sph/pair_loop.hpp"
 #include "sph/rheology.hpp"
 
@@ -76,51 +84,72 @@ Eigen::Matrix<Real, D, D> correction_matrix(KernelCorrection c, Real shepard,
 template <int D, class Kernel, KernelCorrection Correction, class Law>
 void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
                    const NeighbourList<D>& neighbours, const pair_loop::PackedNeighbours<D>& packed,
+                   const DummyNeighbours<D>& dummies, const DensityDiffusionTerm& diffusion,
                    const Kernel& w, const Law& law, PackedForceTerms<D>& terms) {
     using pair_loop::load;
     using pair_loop::total;
     constexpr bool with_moment = Correction == KernelCorrection::gradient;
+    const bool diffuse = diffusion.coefficient > 0;
     pair_loop::for_each_particle(grid, [&](ParticleIndex a, std::size_t) {
         std::array<Real, D> xa, va;
         for (int d = 0; d < D; ++d) {
             xa[d] = p.x[d][a];
             va[d] = p.v[d][a];
         }
+        const Real rho_a = p.rho[a];
         detail::GradientSums<D, pair_loop::Batch> batch_sums;
-        pair_loop::for_each_neighbour(
-            neighbours, a, [&](const pair_loop::Gathered& b, const auto& shift) {
-                using T = pair_loop::Batch;
-                auto& s = batch_sums;
-                std::array<T, D> r;
-                T r2(0);
-                const auto nb = pair_loop::load_fields<T>(packed, b);
-                for (int d = 0; d < D; ++d) {
-                    r[d] = T(xa[d] - shift[d]) - nb.x[d];
-                    r2 = r2 + r[d] * r[d];
-                }
-                const T distance = xsimd::sqrt(r2);
-                const T mass = nb.mass;
-                const T volume = mass / nb.rho;
-                s.shepard = s.shepard + volume * w.value(distance);
-                const T factor = w.gradient_factor(distance);
-                std::array<T, D> g; // grad_a W_ab = F (r_a - r_b)
-                for (int d = 0; d < D; ++d) {
-                    g[d] = factor * r[d];
-                }
-                for (int i = 0; i < D; ++i) {
-                    const T dv = nb.v[i] - T(va[i]);
-                    for (int j = 0; j < D; ++j) {
-                        s.velocity[i][j] = s.velocity[i][j] + volume * dv * g[j];
-                        if constexpr (with_moment) {
-                            s.mass[i][j] = s.mass[i][j] + mass * dv * g[j];
-                            s.moment[i][j] = s.moment[i][j] - volume * g[i] * r[j];
-                        }
-                    }
-                    if constexpr (!with_moment) {
-                        s.mass_trace = s.mass_trace + mass * dv * g[i];
+        pair_loop::Batch diffusion_sum(Real(0));
+        // One pair body for the fluid's neighbours and the dummies (Diffuse: fluid only).
+        auto pair_body = [&]<bool Diffuse>(const pair_loop::PackedNeighbours<D>& rows,
+                                           const pair_loop::Gathered& b, const auto& shift) {
+            using T = pair_loop::Batch;
+            auto& s = batch_sums;
+            std::array<T, D> r;
+            T r2(0);
+            const auto nb = pair_loop::load_fields<T>(rows, b);
+            for (int d = 0; d < D; ++d) {
+                r[d] = T(xa[d] - shift[d]) - nb.x[d];
+                r2 = r2 + r[d] * r[d];
+            }
+            const T distance = xsimd::sqrt(r2);
+            const T mass = nb.mass;
+            const T volume = mass / nb.rho;
+            s.shepard = s.shepard + volume * w.value(distance);
+            const T factor = w.gradient_factor(distance);
+            std::array<T, D> g; // grad_a W_ab = F (r_a - r_b)
+            for (int d = 0; d < D; ++d) {
+                g[d] = factor * r[d];
+            }
+            for (int i = 0; i < D; ++i) {
+                const T dv = nb.v[i] - T(va[i]);
+                for (int j = 0; j < D; ++j) {
+                    s.velocity[i][j] = s.velocity[i][j] + volume * dv * g[j];
+                    if constexpr (with_moment) {
+                        s.mass[i][j] = s.mass[i][j] + mass * dv * g[j];
+                        s.moment[i][j] = s.moment[i][j] - volume * g[i] * r[j];
                     }
                 }
+                if constexpr (!with_moment) {
+                    s.mass_trace = s.mass_trace + mass * dv * g[i];
+                }
+            }
+            if constexpr (Diffuse) {
+                diffusion_sum = diffusion_sum +
+                                diffusion.pair_term(T(rho_a), nb.rho, r[D - 1], factor, r2, volume);
+            }
+        };
+        if (diffuse) {
+            pair_loop::for_each_neighbour(neighbours, a, [&](const auto& b, const auto& shift) {
+                pair_body.template operator()<true>(packed, b, shift);
             });
+        } else {
+            pair_loop::for_each_neighbour(neighbours, a, [&](const auto& b, const auto& shift) {
+                pair_body.template operator()<false>(packed, b, shift);
+            });
+        }
+        pair_loop::for_each_neighbour(dummies.list, a, [&](const auto& b, const auto& shift) {
+            pair_body.template operator()<false>(dummies.rows, b, shift);
+        });
 
         using Matrix = Eigen::Matrix<Real, D, D>;
         Matrix moment = Matrix::Zero(), velocity, mass = Matrix::Zero();
@@ -149,6 +178,9 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         } else { // L_a = l_00 I
             f.drho[a] = -l(0, 0) * total(batch_sums.mass_trace);
         }
+        if (diffuse) {
+            f.drho[a] += diffusion.coefficient * total(diffusion_sum);
+        }
 
         VelocityGradient<D> grad;
         for (int i = 0; i < D; ++i) {
@@ -160,7 +192,7 @@ void gradient_pass(Particles& p, FluidFields<D>& f, const CellGrid<D>& grid,
         const Real mu = law.mu_eff(gdot);
         f.shear_rate[a] = gdot;
         f.mu_eff[a] = mu;
-        const Real inv_rho2 = 1 / (p.rho[a] * p.rho[a]);
+        const Real inv_rho2 = 1 / (rho_a * rho_a);
         std::array<Real, PackedForceTerms<D>::stress_components> tau;
         for (int i = 0; i < D; ++i) {
             for (int j = i; j < D; ++j) {

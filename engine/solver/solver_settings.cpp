@@ -61,6 +61,12 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .integer("cg_max_failures", 10,
                  "implicit viscous solve: the run stops after this many unconverged solves", 1,
                  1000000000)
+        .choice("wall_model", d.wall_model, {"repulsive", "dummy"},
+                "walls: repulsive boundary particles with friction (model.md section 4), or "
+                "dummy particles in layers (walls.md section 1)")
+        .choice("density_diffusion", "none", {"none", "molteni", "fourtakas"},
+                "density diffusion in the continuity equation (walls.md section 3)")
+        .real("density_diffusion_delta", 0.1, "", "density diffusion coefficient delta", 0.0, 1.0)
         .choice("fibre_link_solver", "implicit", {"explicit", "implicit"},
                 "fibre link tension: linearised backward Euler per fibre, or explicit with the "
                 "fibre-link time-step limit")
@@ -135,6 +141,13 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
     s.cg_max_iterations = static_cast<int>(c.integer("cg_max_iterations"));
     s.cg_max_failures = static_cast<int>(c.integer("cg_max_failures"));
     s.implicit_fibre_links = c.text("fibre_link_solver") == "implicit";
+    s.wall_model = pick<WallModel>(
+        c.text("wall_model"), {{"repulsive", WallModel::repulsive}, {"dummy", WallModel::dummy}});
+    s.density_diffusion = pick<DensityDiffusion>(c.text("density_diffusion"),
+                                                 {{"none", DensityDiffusion::none},
+                                                  {"molteni", DensityDiffusion::molteni},
+                                                  {"fourtakas", DensityDiffusion::fourtakas}});
+    s.density_diffusion_delta = c.real("density_diffusion_delta");
     return s;
 }
 

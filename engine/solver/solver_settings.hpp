@@ -18,6 +18,15 @@ enum class KernelCorrection { shepard, gradient, none };
 // SPH Laplacian of Morris et al. (1997) with the pair viscosity mu_ab (solver/pair_viscosity.hpp).
 enum class ViscousForm { stress_divergence, pair };
 
+// The wall (walls.md): model.md section 4's repulsive boundary particles with friction, or
+// Adami et al. (2012)'s dummy particles in layers behind the wetted surface
+// (boundary/dummy_walls.hpp).
+enum class WallModel { repulsive, dummy };
+
+// The density diffusion term of the continuity equation (walls.md section 3): none,
+// Molteni & Colagrossi (2009), or Fourtakas et al. (2019) with its hydrostatic part.
+enum class DensityDiffusion { none, molteni, fourtakas };
+
 // Defaults a case may change before the keys are declared (the verification cases use
 // water, other rheologies, other coef_c).
 struct SolverDefaults {
@@ -38,6 +47,7 @@ struct SolverDefaults {
     std::string kernel_correction = "shepard";
     std::string viscosity_solver = "explicit";      // or "implicit"
     std::string viscous_form = "stress_divergence"; // or "pair"
+    std::string wall_model = "repulsive";           // or "dummy"
 };
 
 SolverDefaults default_solver_settings(int dimension);
@@ -47,7 +57,8 @@ SolverDefaults default_solver_settings(int dimension);
 // density_filter_interval, cfl, viscous_dt_coefficient, neighbour_skin, rheology, rho0,
 // mu_B, tau_B, mu0_over_muB, papanastasiou_m, hb_consistency, hb_index, wall_viscosity,
 // wall_velocity_gain, depth_ramp, viscosity_solver, viscous_form, cg_tolerance,
-// cg_max_iterations, cg_max_failures, fibre_link_solver.
+// cg_max_iterations, cg_max_failures, fibre_link_solver, wall_model, density_diffusion,
+// density_diffusion_delta.
 void add_solver_parameters(ParameterSchema& schema, const SolverDefaults& defaults);
 
 struct SolverSettings {
@@ -72,6 +83,9 @@ struct SolverSettings {
     Real wall_viscosity = 0.2;
     Real wall_velocity_gain = 20;
     bool sphysics_depth_ramp = true;
+    WallModel wall_model = WallModel::repulsive;
+    DensityDiffusion density_diffusion = DensityDiffusion::none;
+    Real density_diffusion_delta = 0.1;
     ViscousForm viscous_form = ViscousForm::stress_divergence;
     // Backward Euler for the pair-form viscous term and the wall friction, solved by
     // preconditioned conjugate gradient (solver/viscous_system.hpp, conjugate_gradient.hpp);
@@ -86,6 +100,8 @@ struct SolverSettings {
 
 // Throws InputError if viscosity_solver = implicit with viscous_form = stress_divergence
 // (the implicit operator is the pair form: model.md section 6, "Note for the implicit step").
+// With wall_model = dummy the repulsive wall's keys (wall_viscosity, wall_velocity_gain,
+// depth_ramp) are read but not used.
 SolverSettings read_solver_settings(const Config& config, int dimension);
 
 } // namespace ecc

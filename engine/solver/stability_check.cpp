@@ -54,9 +54,13 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
     if (walls.size() == 0) {
         return Problem::none;
     }
-    // The nearest acting boundary particle within the support decides.
-    Real nearest = wall_grid.support() * wall_grid.support();
-    bool behind_nearest = false;
+    // Repulsive walls: the nearest acting boundary particle within the support decides.
+    // Dummy walls: a first-layer dummy whose face the particle is behind, by less than dx.
+    const Real support2 = wall_grid.support() * wall_grid.support();
+    const Real first_layer2 = 1.21 * limits.spacing * limits.spacing;
+    const Real lateral_reach2 = 0.25 * limits.spacing * limits.spacing;
+    Real nearest = support2;
+    bool behind_nearest = false, behind_a_dummy_face = false;
     wall_grid.for_each_neighbour_range(
         wall_grid.cell_containing(position),
         [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
@@ -70,13 +74,24 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
                     r[d] = position[d] - (walls.x[d][k] + shift[d]);
                     r2 += r[d] * r[d];
                 }
-                if (r2 < nearest) {
+                if (walls.depth[k] > 0) {
+                    if (walls.depth[k] < limits.spacing && r2 < first_layer2) {
+                        Real psi = 0;
+                        for (int d = 0; d < D; ++d) {
+                            psi += r[d] * walls.normal[d][k];
+                        }
+                        const Real lateral2 = r2 - psi * psi;
+                        behind_a_dummy_face = behind_a_dummy_face || (psi < walls.depth[k] &&
+                                                                      psi > -0.5 * limits.spacing &&
+                                                                      lateral2 < lateral_reach2);
+                    }
+                } else if (r2 < nearest) {
                     nearest = r2;
                     behind_nearest = behind_within_footprint<D>(walls, k, r);
                 }
             }
         });
-    return behind_nearest ? Problem::crossed_wall : Problem::none;
+    return behind_nearest || behind_a_dummy_face ? Problem::crossed_wall : Problem::none;
 }
 
 } // namespace

@@ -38,6 +38,9 @@ public:
     Real sound_speed(Real rho) const { return sound_speed_of(rho); }
     simd::RealBatch sound_speed(simd::RealBatch rho) const { return sound_speed_of(rho); }
 
+    // The density of pressure p: rho = rho0 (p / B + 1)^(1/gamma), the Tait law inverted.
+    Real density(Real p) const { return rho0_ * std::pow(p / stiffness_ + 1, Real(1) / gamma); }
+
     // rho = rho0 (1 + rho0 |g| depth / B)^(1/gamma), depth = z_top - z: the density whose
     // Tait pressure is the hydrostatic rho0 |g| depth.
     Real hydrostatic_density(Real depth, Real gravity) const {

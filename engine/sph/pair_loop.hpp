@@ -69,17 +69,33 @@ public:
     static_assert(mass_column < width);
 
     void pack(const Particles& p) {
-        rows_.resize(width * p.size());
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, p.size(), 4096),
+        pack_rows(p.size(), [&](std::size_t a, std::array<Real, D>& x, std::array<Real, D>& v,
+                                Real& rho, Real& mass) {
+            for (int d = 0; d < D; ++d) {
+                x[d] = p.x[d][a];
+                v[d] = p.v[d][a];
+            }
+            rho = p.rho[a];
+            mass = p.mass[a];
+        });
+    }
+    // Any other set of n particles (the dummy walls): fill(a, x, v, rho, mass) gives a's.
+    template <class Fill>
+    void pack_rows(std::size_t n, Fill&& fill) {
+        rows_.resize(width * n);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
                           [&](const tbb::blocked_range<std::size_t>& r) {
                               for (std::size_t a = r.begin(); a != r.end(); ++a) {
+                                  std::array<Real, D> x, v;
+                                  Real rho, mass;
+                                  fill(a, x, v, rho, mass);
                                   Real* row = rows_.data() + width * a;
                                   for (int d = 0; d < D; ++d) {
-                                      row[d] = p.x[d][a];
-                                      row[D + d] = p.v[d][a];
+                                      row[d] = x[d];
+                                      row[D + d] = v[d];
                                   }
-                                  row[rho_column] = p.rho[a];
-                                  row[mass_column] = p.mass[a];
+                                  row[rho_column] = rho;
+                                  row[mass_column] = mass;
                                   for (int k = mass_column + 1; k < width; ++k) {
                                       row[k] = 0;
                                   }

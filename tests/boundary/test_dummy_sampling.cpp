@@ -1,0 +1,72 @@
+// Dummy-particle layers (boundary/dummy_sampling.hpp): how many, where, and which normal.
+#include <cmath>
+#include <set>
+#include <tuple>
+
+#include <gtest/gtest.h>
+
+#include "boundary/dummy_sampling.hpp"
+#include "boundary/wall_sampling.hpp"
+
+namespace ecc {
+namespace {
+
+TEST(DummySampling, LayersCoverTheSupport) {
+    EXPECT_EQ(dummy_layer_count(1.3 * 0.01, 0.01), 3);
+    EXPECT_EQ(dummy_layer_count(1.5 * 0.01, 0.01), 3);
+    EXPECT_EQ(dummy_layer_count(2.0 * 0.01, 0.01), 4);
+}
+
+// A 2D open box of 10 x 6 cells, 3 layers: the shell below the floor (16 wide with the
+// corners) and beside the walls up to the top: 3 * 16 + 2 * 3 * 6 = 84 dummies, each half a
+// spacing off the lattice of the box's cells, outside the box, with the normal pointing
+// back into it (diagonal in the corners).
+TEST(DummySampling, OpenBox2DIsAShellWithFilledCorners) {
+    const Real dx = 0.01;
+    const auto dummies = dummy_open_box(2, {0, 0, 0}, {0.1, 0.06, 0}, dx, 3);
+    ASSERT_EQ(dummies.size(), 84u);
+    std::set<std::pair<long, long>> cells;
+    for (const BoundarySample& s : dummies) {
+        const Real i = s.position[0] / dx - 0.5, j = s.position[1] / dx - 0.5;
+        EXPECT_NEAR(i, std::round(i), 1e-9);
+        EXPECT_NEAR(j, std::round(j), 1e-9);
+        cells.insert({std::lround(i), std::lround(j)});
+        const bool inside = s.position[0] > 0 && s.position[0] < 0.1 && s.position[1] > 0;
+        EXPECT_FALSE(inside);
+        EXPECT_GE(s.position[0], -3 * dx);
+        EXPECT_LE(s.position[0], 0.1 + 3 * dx);
+        EXPECT_GE(s.position[1], -3 * dx);
+        EXPECT_LE(s.position[1], 0.06);
+        EXPECT_NEAR(std::hypot(s.normal[0], s.normal[1]), 1, 1e-12);
+        // The normal points from the dummy toward the box.
+        const Real toward_x = s.position[0] < 0 ? 1 : s.position[0] > 0.1 ? -1 : 0;
+        const Real toward_z = s.position[1] < 0 ? 1 : 0;
+        EXPECT_GT(s.normal[0] * toward_x + s.normal[1] * toward_z, 0.7);
+    }
+    EXPECT_EQ(cells.size(), dummies.size()); // no two on one site
+    EXPECT_TRUE(cells.count({-3, -3}));      // the corner's far site
+}
+
+// 3D: 4 x 4 x 2 cells, 2 layers: below the floor 8 x 8 x 2 = 128, beside the walls
+// (8 x 8 - 4 x 4) x 2 = 96.
+TEST(DummySampling, OpenBox3DCountsItsShell) {
+    const auto dummies = dummy_open_box(3, {0, 0, 0}, {0.04, 0.04, 0.02}, 0.01, 2);
+    EXPECT_EQ(dummies.size(), 128u + 96u);
+}
+
+// Extrusion: each surface sample gives `layers` dummies at depths (k + 1/2) dx behind it,
+// with its normal.
+TEST(DummySampling, LayersLieBehindTheSurface) {
+    const Real dx = 0.01;
+    const auto surface = sample_segment({0, 0, 0}, {0.1, 0, 0}, dx, {0, 1, 0});
+    const auto dummies = dummy_layers(surface, dx, 3);
+    ASSERT_EQ(dummies.size(), 3 * surface.size());
+    for (std::size_t k = 0; k < dummies.size(); ++k) {
+        const BoundarySample& s = dummies[k];
+        EXPECT_NEAR(s.position[1], -(static_cast<Real>(k % 3) + 0.5) * dx, 1e-12);
+        EXPECT_EQ(s.normal, surface[k / 3].normal);
+    }
+}
+
+} // namespace
+} // namespace ecc
