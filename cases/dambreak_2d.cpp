@@ -6,11 +6,15 @@
 //
 // Indices: front_error_max_koshizuka_oka and front_error_max_martin_moyce (the largest
 // relative difference |Z - Z_exp| / Z_exp over the experimental points with T <= 2.5),
-// and front_Z_at_T2 (Z at T = 2).
+// and front_Z_at_T2 (Z at T = 2). A run that ends before T = 2.5 (or 2) leaves them null,
+// with the reason in the summary's notes.
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "app/case_registry.hpp"
 #include "boundary/wall_sampling.hpp"
@@ -25,6 +29,9 @@ struct SurgePoint {
     Real time;  // T = t sqrt(2 g / a)
     Real front; // Z = x_f / a
 };
+
+// The front errors are over the experimental points with T <= error_window.
+constexpr Real error_window = 2.5;
 
 // Koshizuka & Oka (1996), Nucl. Sci. Eng. 123, 421-434, their experiment (Fig. 5).
 const std::vector<SurgePoint> koshizuka_oka = {{0.381, 1.111}, {0.769, 1.252}, {1.153, 1.505},
@@ -109,10 +116,27 @@ void run(RunContext& context) {
         [history](std::vector<Real>& state) { history->save(state); },
         [history](MeasureStateReader& state) { history->restore(state); });
     m.finish = [=](const FlowSolver<2>&, RunSummary& summary) {
-        summary.indices["front_error_max_koshizuka_oka"] =
-            worst_error(*history, koshizuka_oka, 2.5);
-        summary.indices["front_error_max_martin_moyce"] = worst_error(*history, martin_moyce, 2.5);
-        summary.indices["front_Z_at_T2"] = history->at(2.0);
+        // Each index needs the history up to its time: a shorter run measured none of it.
+        const Real reached = history->last_time();
+        const auto ended_before = [&](Real T) {
+            return fmt::format("the run ended at T = {:.3g}, before T = {} (raise t_end to {:.3g} "
+                               "s)",
+                               reached, T, T / time_scale);
+        };
+        for (const auto& [name, experiment] :
+             {std::pair{"front_error_max_koshizuka_oka", &koshizuka_oka},
+              std::pair{"front_error_max_martin_moyce", &martin_moyce}}) {
+            if (reached >= error_window) {
+                summary.indices[name] = worst_error(*history, *experiment, error_window);
+            } else {
+                summary.not_measured(name, ended_before(error_window));
+            }
+        }
+        if (reached >= 2.0) {
+            summary.indices["front_Z_at_T2"] = history->at(2.0);
+        } else {
+            summary.not_measured("front_Z_at_T2", ended_before(2.0));
+        }
     };
     run_flow<2>(context, dambreak_scene(context.config, s), s, m);
 }

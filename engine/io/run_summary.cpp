@@ -29,6 +29,11 @@ ParticleCounts count_particles(const Particles& particles) {
     return counts;
 }
 
+void RunSummary::not_measured(const std::string& index, std::string reason) {
+    indices.erase(index);
+    notes[index] = std::move(reason);
+}
+
 nlohmann::ordered_json RunSummary::to_json() const {
     nlohmann::ordered_json j;
     j["case"] = case_name;
@@ -49,6 +54,11 @@ nlohmann::ordered_json RunSummary::to_json() const {
     j["indices"] = nlohmann::ordered_json::object();
     for (const auto& [name, value] : indices) {
         j["indices"][name] = value;
+    }
+    j["notes"] = nlohmann::ordered_json::object();
+    for (const auto& [name, reason] : notes) {
+        j["indices"][name] = nullptr;
+        j["notes"][name] = reason;
     }
     if (const double timed = phases.total(); timed > 0) {
         j["phases"] = nlohmann::ordered_json::object();

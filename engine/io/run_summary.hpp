@@ -2,8 +2,9 @@
 // RunSummary: the JSON record of one run (summary.json). Its key names are a public
 // interface read by scripts: "case", "dimension", "particles" {"mortar", "fibre",
 // "boundary", "fibres"}, "dx", "h", "steps", "simulated_time_s", "wall_time_s",
-// "threads", "particle_steps_per_s", "status", "indices", plus "engine_version" and, for
-// runs that step, "phases" {name: {"seconds", "share"}} (share of the timed phases' sum).
+// "threads", "particle_steps_per_s", "status", "indices", "notes" (index name -> why it was not
+// measured; such an index is null in "indices"), plus "engine_version" and, for runs that step,
+// "phases" {name: {"seconds", "share"}} (share of the timed phases' sum).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -36,9 +37,13 @@ struct RunSummary {
     double wall_time_s = 0;
     int threads = 0;
     double particle_steps_per_s = 0;
-    std::string status = "ok";             // "ok", "stopped: <reason>", "interrupted"
-    std::map<std::string, double> indices; // the case's results, by name
-    PhaseTimes phases;                     // wall time per phase (flow cases)
+    std::string status = "ok";                // "ok", "stopped: <reason>", "interrupted"
+    std::map<std::string, double> indices;    // the case's results, by name
+    std::map<std::string, std::string> notes; // index name -> why it was not measured
+    PhaseTimes phases;                        // wall time per phase (flow cases)
+
+    // Records `index` as not measured (null in "indices"), with the reason.
+    void not_measured(const std::string& index, std::string reason);
 
     // Keys in the order above. A non-finite number is written as null.
     nlohmann::ordered_json to_json() const;
