@@ -49,9 +49,20 @@ bridging::Material material_from(const BridgingCommandOptions& opts) {
     material.interface.slip_hardening =
         opts.slip_hardening.value_or(material.interface.slip_hardening);
     const bridging::Interface& i = material.interface;
-    if (!(i.frictional_bond > 0.0) || !(i.chemical_bond >= 0.0) || !(i.snubbing >= 0.0) ||
-        !(i.slip_hardening >= 0.0)) {
-        throw InputError("--vf: interface parameters must be tau_0 > 0, G_d, f, beta >= 0");
+    // Each named by its own option (a tabulated value is in range).
+    if (!(i.frictional_bond > 0.0) || !std::isfinite(i.frictional_bond)) {
+        throw InputError(
+            fmt::format("--tau0: {} Pa is not a bond strength > 0", i.frictional_bond));
+    }
+    if (!(i.chemical_bond >= 0.0) || !std::isfinite(i.chemical_bond)) {
+        throw InputError(fmt::format("--gd: {} J/m^2 is not an energy >= 0", i.chemical_bond));
+    }
+    if (!(i.snubbing >= 0.0) || !std::isfinite(i.snubbing)) {
+        throw InputError(fmt::format("--snubbing: {} is not a coefficient >= 0", i.snubbing));
+    }
+    if (!(i.slip_hardening >= 0.0) || !std::isfinite(i.slip_hardening)) {
+        throw InputError(
+            fmt::format("--slip-hardening: {} is not a coefficient >= 0", i.slip_hardening));
     }
     return material;
 }

@@ -20,11 +20,22 @@ static_assert(std::endian::native == std::endian::little,
 
 namespace {
 
+// The message on one printable line, whatever bytes of the file it quotes: control and
+// non-ASCII bytes as \xHH, and at most 160 characters.
+std::string printable(std::string_view what) {
+    std::string out;
+    for (const char c : what.substr(0, 160)) {
+        const auto byte = static_cast<unsigned char>(c);
+        out += byte >= 0x20 && byte < 0x7f ? std::string(1, c) : fmt::format("\\x{:02x}", byte);
+    }
+    return what.size() > 160 ? out + "..." : out;
+}
+
 class Failure {
 public:
     explicit Failure(std::string_view source) : source_(source) {}
     [[noreturn]] void operator()(std::string_view what) const {
-        throw InputError(fmt::format("{}: {}", source_, what));
+        throw InputError(fmt::format("{}: {}", source_, printable(what)));
     }
 
 private:
