@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <toml++/toml.h>
 
 #include "core/error.hpp"
@@ -314,6 +315,31 @@ const std::string& Config::text(std::string_view key) const {
     return std::get<std::string>(value(key, ValueType::text));
 }
 
+namespace {
+
+// What a key admits, for the comment of --print-config: "; range [min, max]" (or one bound),
+// "; one of a, b, c", "; true or false".
+std::string allowed_values(const ParameterSpec& spec) {
+    if (!spec.choices.empty()) {
+        return fmt::format("; one of {}", fmt::join(spec.choices, ", "));
+    }
+    if (spec.type == ValueType::boolean) {
+        return "; true or false";
+    }
+    if (spec.min && spec.max) {
+        return fmt::format("; range [{}, {}]", *spec.min, *spec.max);
+    }
+    if (spec.min) {
+        return fmt::format("; range >= {}", *spec.min);
+    }
+    if (spec.max) {
+        return fmt::format("; range <= {}", *spec.max);
+    }
+    return "";
+}
+
+} // namespace
+
 std::string Config::to_toml() const {
     // Top-level keys first, then one [table] per dotted prefix, in schema order.
     std::map<std::string, std::vector<const ParameterSpec*>> by_table;
@@ -340,9 +366,9 @@ std::string Config::to_toml() const {
         for (const ParameterSpec* spec : by_table[table]) {
             const std::string name = table.empty() ? spec->key : spec->key.substr(table.size() + 1);
             const std::string unit = spec->unit.empty() ? "" : " [" + spec->unit + "]";
-            out +=
-                fmt::format("{} = {}  # {}{}\n", name,
-                            format_value(values_.find(spec->key)->second), spec->description, unit);
+            out += fmt::format("{} = {}  # {}{}{}\n", name,
+                               format_value(values_.find(spec->key)->second), spec->description,
+                               unit, allowed_values(*spec));
         }
     }
     return out;
