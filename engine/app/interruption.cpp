@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include "io/plots.hpp"
+
 namespace ecc {
 
 namespace {
@@ -16,7 +18,8 @@ struct sigaction previous_int {};
 struct sigaction previous_term {};
 
 extern "C" void on_signal(int signal) {
-    if (requested.exchange(true)) { // the second one: stop now
+    if (requested.exchange(true)) { // the second one: stop now, with the plotting child
+        stop_plotting();
         std::signal(signal, SIG_DFL);
         ::_exit(128 + signal);
     }

@@ -1,11 +1,14 @@
 #include "io/plots.hpp"
 
-#include <cstdio>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
 #include <string>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 // ECC_PLOT_PYTHON and ECC_SCRIPTS_DIR are set by engine/CMakeLists.txt.
 
@@ -38,30 +41,62 @@ std::string last_line(std::string output) {
     return newline == std::string::npos ? output : output.substr(newline + 1);
 }
 
+// The running plotting child, 0 when none (read by stop_plotting() in a signal handler).
+std::atomic<pid_t> plotting_child{0};
+static_assert(std::atomic<pid_t>::is_always_lock_free, "read in a signal handler");
+
 } // namespace
 
 bool draw_plots(std::string_view script, const std::filesystem::path& dir) {
     const std::string command =
-        fmt::format("{} {} {} 2>&1", shell_quoted(ECC_PLOT_PYTHON),
+        fmt::format("exec {} {} {} 2>&1", shell_quoted(ECC_PLOT_PYTHON),
                     shell_quoted((scripts_dir() / script).string()), shell_quoted(dir.string()));
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) {
+    int out[2];
+    const pid_t pid = ::pipe(out) == 0 ? ::fork() : -1;
+    if (pid == 0) { // the child: its own process group, its output into the pipe
+        ::setpgid(0, 0);
+        ::dup2(out[1], 1);
+        ::close(out[0]);
+        ::close(out[1]);
+        ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    if (pid < 0) {
         spdlog::warn("plots: cannot run {}; the CSVs in {} are written", ECC_PLOT_PYTHON,
                      dir.string());
         return false;
     }
+    ::setpgid(pid, pid); // also here: the group exists before stop_plotting() may use it
+    plotting_child.store(pid);
+    ::close(out[1]);
     std::string output;
     char buffer[4096];
-    while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) {
-        output.append(buffer, n);
+    for (ssize_t n; (n = ::read(out[0], buffer, sizeof buffer)) != 0;) {
+        if (n > 0) {
+            output.append(buffer, static_cast<std::size_t>(n));
+        } else if (errno != EINTR) {
+            break;
+        }
     }
-    const int status = ::pclose(pipe);
-    if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    ::close(out[0]);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) == -1 && errno == EINTR) {
+    }
+    plotting_child.store(0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         spdlog::warn("plots: {} {} failed ({}); the CSVs in {} are written", ECC_PLOT_PYTHON,
                      script, last_line(output), dir.string());
         return false;
     }
     return true;
+}
+
+void stop_plotting() {
+    const pid_t pid = plotting_child.load();
+    if (pid > 0) {
+        ::kill(-pid, SIGKILL);
+        ::waitpid(pid, nullptr, 0);
+    }
 }
 
 } // namespace ecc

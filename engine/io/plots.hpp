@@ -10,6 +10,11 @@ namespace ecc {
 
 // Runs `<python> <scripts dir>/<script> <dir>` (the interpreter and the scripts directory are
 // fixed at build time: ECC_PLOT_PYTHON, ECC_SCRIPTS_DIR). Returns whether it succeeded.
+// The interpreter runs as a child in its own process group, so that stop_plotting() can end it.
 bool draw_plots(std::string_view script, const std::filesystem::path& dir);
+
+// Kills the plotting child (its whole process group) if one is running and waits for it.
+// Async-signal-safe: for a signal handler that exits the process (app/interruption.cpp).
+void stop_plotting();
 
 } // namespace ecc
