@@ -160,17 +160,6 @@ void run_kernel_check(RunContext& context, const Kernel& w) {
                                      std::ceil(2 * inset / dx)));
     }
 
-    create_output_directory(context.out_dir / "snapshots");
-    write_particle_snapshot(context.out_dir / "snapshots" / "step_000000.vtu", p,
-                            {{"kernel_sum", sum},
-                             {"kernel_gradient_sum", m.gradient_sum},
-                             {"moment_error", m.moment_error},
-                             {"neighbours", m.neighbours},
-                             {"interior", interior}});
-    PvdIndex index;
-    index.add(0.0, "snapshots/step_000000.vtu");
-    index.write(context.out_dir / "snapshots.pvd");
-
     RunSummary& s = context.summary;
     s.dimension = D;
     s.particles = count_particles(p);
@@ -182,6 +171,20 @@ void run_kernel_check(RunContext& context, const Kernel& w) {
     s.indices["kernel_sum_max"] = sum_max;
     s.indices["kernel_gradient_sum_max"] = gradient_max;
     s.indices["moment_error_max"] = moment_max;
+    if (context.check_only) {
+        return;
+    }
+    context.open_output();
+    create_output_directory(context.out_dir / "snapshots");
+    write_particle_snapshot(context.out_dir / "snapshots" / "step_000000.vtu", p,
+                            {{"kernel_sum", sum},
+                             {"kernel_gradient_sum", m.gradient_sum},
+                             {"moment_error", m.moment_error},
+                             {"neighbours", m.neighbours},
+                             {"interior", interior}});
+    PvdIndex index;
+    index.add(0.0, "snapshots/step_000000.vtu");
+    index.write(context.out_dir / "snapshots.pvd");
 }
 
 template <int D>

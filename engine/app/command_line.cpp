@@ -4,6 +4,7 @@
 #include <exception>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -30,7 +31,8 @@ void report_error(std::string_view message) {
     fmt::print(stderr, "ecc_engine: error: {}\n", message);
 }
 
-// Runs a command, turning the user-facing errors into their one line and exit status.
+// Runs a command, turning the user-facing errors into their one line and exit status. Any
+// other exception is a bug: its own line and status, never a bare terminate.
 template <class Command>
 int reporting_errors(Command&& command) {
     try {
@@ -41,8 +43,29 @@ int reporting_errors(Command&& command) {
     } catch (const OutputError& e) {
         report_error(e.what());
         return exit_output;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "ecc_engine: internal error: {}\n", e.what());
+        return exit_internal;
     }
 }
+
+// The top-level options that only a case run reads: given with a subcommand they would be
+// ignored, so they are refused.
+std::optional<std::string> run_option_given(const std::vector<const CLI::Option*>& options) {
+    for (const CLI::Option* option : options) {
+        if (option->count() > 0) {
+            return option->get_name();
+        }
+    }
+    return std::nullopt;
+}
+
+constexpr const char* help_footer =
+    "Keys: --list-cases names the cases; --case NAME --print-config prints a case's keys with\n"
+    "their values, units and ranges or choices (set them with --set key=value or --config).\n"
+    "Exit status: 0 ok; 2 bad input (one line naming the key; nothing written); 3 the run\n"
+    "went unstable; 4 an output cannot be written; 5 internal error (a bug: please report\n"
+    "it); 130 interrupted (continue with --restart RUN_DIR).";
 
 } // namespace
 
@@ -51,6 +74,7 @@ int run_command_line(int argc, char** argv) {
                  "castings concrete engineers run.",
                  "ecc_engine"};
     app.set_version_flag("--version", fmt::format("ecc_engine {}", ECC_VERSION));
+    app.footer(help_footer);
 
     RunRequest request;
     request.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -58,24 +82,41 @@ int run_command_line(int argc, char** argv) {
     std::string config_file, out_dir, restart_dir;
     std::int64_t seed = 0;
 
-    app.add_option("--case", request.case_name, "Built-in case to run (see --list-cases)");
-    app.add_option("--config", config_file, "TOML file overriding the case's defaults")
-        ->check(CLI::ExistingFile);
-    app.add_option("--set", request.assignments,
-                   "Override one key: --set key=value (repeatable; applied after --config)")
-        ->allow_extra_args(false);
-    app.add_option("--threads", request.threads, "Worker threads (default: all cores)")
-        ->check(CLI::Range(1, 1024));
+    auto* case_option =
+        app.add_option("--case", request.case_name, "Built-in case to run (see --list-cases)");
+    auto* config_option =
+        app.add_option("--config", config_file, "TOML file overriding the case's defaults")
+            ->check(CLI::ExistingFile);
+    auto* set_option =
+        app.add_option("--set", request.assignments,
+                       "Override one key: --set key=value (repeatable; applied after --config)")
+            ->allow_extra_args(false);
+    auto* threads_option =
+        app.add_option("--threads", request.threads, "Worker threads (default: all cores)")
+            ->check(CLI::Range(1, 1024));
     auto* out_option =
         app.add_option("--out", out_dir, "Output directory (default runs/<case>-<UTC timestamp>)");
     auto* seed_option =
         app.add_option("--seed", seed, "Random seed of the case (overrides the `seed` key)");
     app.add_flag("--list-cases", list, "List the built-in cases and exit");
-    app.add_flag("--print-config", request.print_config_only,
-                 "Print the case's resolved configuration as TOML and exit");
-    app.add_option("--restart", restart_dir,
-                   "Continue the run in RUN_DIR from its checkpoint.bin (with its config.toml)")
-        ->excludes("--case", "--config", "--set", "--seed", "--out", "--print-config");
+    auto* print_option = app.add_flag(
+        "--print-config", request.print_config_only,
+        "Print the case's resolved configuration as TOML (with units, ranges, choices) and exit");
+    auto* check_option = app.add_flag(
+        "--check", request.check_only,
+        "Check the inputs and build the case's scene, then exit (0, or 2 with the error) "
+        "without writing anything");
+    auto* overwrite_option = app.add_flag(
+        "--overwrite", request.overwrite,
+        "Replace the run in an --out directory that holds one (its files are removed first)");
+    auto* restart_option =
+        app.add_option("--restart", restart_dir,
+                       "Continue the run in RUN_DIR from its checkpoint.bin (with its config.toml)")
+            ->excludes("--case", "--config", "--set", "--seed", "--out", "--print-config",
+                       "--overwrite");
+    const std::vector<const CLI::Option*> run_options = {
+        case_option, config_option, set_option,   threads_option,   out_option,
+        seed_option, print_option,  check_option, overwrite_option, restart_option};
 
     BridgingCommandOptions bridging;
     std::string angles = "0:90", bridging_out;
@@ -129,6 +170,17 @@ int run_command_line(int argc, char** argv) {
         return exit_bad_input;
     }
 
+    for (const CLI::App* command : {bridging_command, analyse_command}) {
+        if (command->parsed()) {
+            if (const auto option = run_option_given(run_options)) {
+                report_error(fmt::format("{}: an option of a case run, not of `ecc_engine {}` "
+                                         "(give it after the subcommand if it has one: "
+                                         "ecc_engine {} --help)",
+                                         *option, command->get_name(), command->get_name()));
+                return exit_bad_input;
+            }
+        }
+    }
     if (bridging_command->parsed()) {
         return reporting_errors([&] {
             const AngleRangeDeg range = parse_angle_range(angles);

@@ -1,7 +1,10 @@
 #include "app/run_driver.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
+#include <new>
+#include <variant>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -9,8 +12,10 @@
 
 #include "app/case_registry.hpp"
 #include "app/interruption.hpp"
+#include "app/output_directory.hpp"
 #include "config/config.hpp"
 #include "core/error.hpp"
+#include "core/machine_memory.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/plots.hpp"
@@ -20,12 +25,13 @@ namespace ecc {
 
 namespace {
 
-const CaseDefinition& find_case(const std::string& name) {
+// `origin`: where the name was given, for the message ("--case", or the file's key).
+const CaseDefinition& find_case(const std::string& name, const std::string& origin) {
     const auto& registry = CaseRegistry::instance();
     const CaseDefinition* definition = registry.find(name);
     if (definition == nullptr) {
         throw InputError(
-            fmt::format("--case {}: unknown case (ecc_engine --list-cases lists them)", name));
+            fmt::format("{} {}: unknown case (ecc_engine --list-cases lists them)", origin, name));
     }
     return *definition;
 }
@@ -43,6 +49,12 @@ std::string resolve_case_name(const RunRequest& request) {
     return *name;
 }
 
+std::string case_name_origin(const RunRequest& request) {
+    return request.case_name.empty()
+               ? fmt::format("{}: key 'case' =", request.config_file->string())
+               : std::string("--case");
+}
+
 Config resolve_config(const RunRequest& request, const std::string& name,
                       const CaseDefinition& definition) {
     Config config(name, definition.parameters());
@@ -56,17 +68,107 @@ Config resolve_config(const RunRequest& request, const std::string& name,
         if (config.schema().find("seed") == nullptr) {
             throw InputError(fmt::format("--seed: case '{}' has no random input", name));
         }
-        config.apply_assignment(fmt::format("seed={}", *request.seed));
+        try {
+            config.apply_assignment(fmt::format("seed={}", *request.seed));
+        } catch (const InputError& e) { // named as the user gave it
+            std::string message = e.what();
+            const std::string given = fmt::format("--set seed={}", *request.seed);
+            if (message.starts_with(given)) {
+                message.replace(0, given.size(), fmt::format("--seed {}", *request.seed));
+            }
+            throw InputError(message);
+        }
     }
     return config;
 }
 
-// Removes what a run that failed on bad input wrote, so that bad input leaves nothing.
+// Removes what a run that failed on bad input after opening its output wrote (its
+// config.toml, and the directory if this run created it and it is empty again).
 void remove_partial_output(const std::filesystem::path& dir, bool created_here) {
     std::error_code ec;
     std::filesystem::remove(dir / "config.toml", ec);
     if (created_here && std::filesystem::is_empty(dir, ec)) {
         std::filesystem::remove(dir, ec);
+    }
+}
+
+// A scene too large for the allocator, caught before anything was written: bad input.
+InputError out_of_memory(const Config& config) {
+    const std::string machine = format_bytes(physical_memory_bytes());
+    if (config.schema().find("dx") != nullptr) {
+        return InputError(fmt::format("dx = {}: the scene does not fit in this machine's memory "
+                                      "({}); raise dx",
+                                      config.real("dx"), machine));
+    }
+    return InputError(fmt::format("case '{}': the scene does not fit in this machine's memory ({})",
+                                  config.case_name(), machine));
+}
+
+// A scene's particles at spacing probe_dx (its fill, fibre and boundary particles), built
+// and counted by the case in check mode; nothing when the case refuses that spacing
+// before counting.
+struct ProbeCount {
+    int dimension = 0;
+    double fill = 0, fibre = 0, boundary = 0;
+};
+
+ProbeCount probe_scene(const CaseDefinition& definition, const Config& config, double probe_dx,
+                       int threads) {
+    Config probe = config;
+    RunSummary summary;
+    try {
+        probe.apply_assignment(fmt::format("dx={:.6g}", probe_dx));
+        RunContext context{probe, {}, threads, summary};
+        context.check_only = true;
+        definition.run(context);
+    } catch (const InputError&) { // the counts, set before the scene's checks, may be there
+    }
+    return {summary.dimension, static_cast<double>(summary.particles.mortar),
+            static_cast<double>(summary.particles.fibre),
+            static_cast<double>(summary.particles.boundary)};
+}
+
+// Scaled from probe_dx to dx: fill particles as dx^-D, fibre particles (a fibre's chain)
+// as dx^-1, boundary particles (sampled on surfaces) as dx^-(D-1).
+double scaled_particles(const ProbeCount& c, double probe_dx, double dx) {
+    const double r = probe_dx / dx;
+    return c.fill * std::pow(r, c.dimension) + c.fibre * r +
+           c.boundary * std::pow(r, c.dimension - 1);
+}
+
+// A scene finer than the case's default dx may not fit in memory, and its walls are sampled
+// before the scene can be counted: it is first built at 4 times the default spacing and
+// its count scaled to dx. Refused (InputError naming dx, with the figures) when the
+// estimate exceeds the machine's memory and a second probe at twice the default spacing
+// confirms that the count grows with 1/dx (the kernel checks' lattices do not).
+void check_scene_size(const CaseDefinition& definition, const Config& config, int threads) {
+    const ParameterSpec* spec = config.schema().find("dx");
+    if (spec == nullptr || spec->type != ValueType::real) {
+        return;
+    }
+    const double dx = config.real("dx"), default_dx = std::get<double>(spec->default_value);
+    const double machine = physical_memory_bytes();
+    const auto needed = [](const ProbeCount& c, double particles) {
+        return particles * bytes_per_particle(c.dimension);
+    };
+    const double coarse_dx = 4 * default_dx, fine_dx = 2 * default_dx;
+    if (!(dx < fine_dx)) {
+        return;
+    }
+    const ProbeCount coarse = probe_scene(definition, config, coarse_dx, threads);
+    if (coarse.dimension == 0 ||
+        needed(coarse, scaled_particles(coarse, coarse_dx, dx)) <= machine) {
+        return;
+    }
+    const ProbeCount fine = probe_scene(definition, config, fine_dx, threads);
+    const double particles = scaled_particles(fine, fine_dx, dx);
+    if (fine.fill + fine.fibre + fine.boundary > coarse.fill + coarse.fibre + coarse.boundary &&
+        needed(fine, particles) > machine) {
+        throw InputError(fmt::format(
+            "dx = {}: the scene would be about {:.3g} particles (scaled "
+            "from its build at dx = {:.4g}), needing about {}; this machine "
+            "has {} (raise dx)",
+            dx, particles, fine_dx, format_bytes(needed(fine, particles)), format_bytes(machine)));
     }
 }
 
@@ -106,7 +208,7 @@ int run_case(const RunRequest& original) {
     const bool restart = original.restart_dir.has_value();
     const RunRequest request = restart ? restart_request(original) : original;
     const std::string name = resolve_case_name(request);
-    const CaseDefinition& definition = find_case(name);
+    const CaseDefinition& definition = find_case(name, case_name_origin(request));
     const Config config = resolve_config(request, name, definition);
     if (request.print_config_only) {
         fmt::print("{}", config.to_toml());
@@ -114,10 +216,8 @@ int run_case(const RunRequest& original) {
     }
 
     const std::filesystem::path out = request.out_dir.value_or(default_run_directory(name));
-    const bool created_here = !std::filesystem::exists(out);
-    create_output_directory(out);
-    if (!restart) { // a restart continues with the config.toml it read
-        write_file_atomically(out / "config.toml", config.to_toml());
+    if (!restart && !request.check_only) {
+        check_output_directory(out, request.overwrite);
     }
 
     tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
@@ -125,19 +225,45 @@ int run_case(const RunRequest& original) {
     RunSummary summary;
     summary.case_name = name;
     summary.threads = request.threads;
+    check_scene_size(definition, config, request.threads);
     RunContext context{config, out, request.threads, summary};
     context.restart = restart;
+    context.check_only = request.check_only;
+    bool opened = false, created_here = false;
+    context.open_output = [&] { // once the scene is checked (solver/scene_check.hpp)
+        created_here = !std::filesystem::exists(out);
+        if (request.overwrite) {
+            clear_run_files(out);
+        }
+        create_output_directory(out);
+        if (!restart) { // a restart continues with the config.toml it read
+            write_file_atomically(out / "config.toml", config.to_toml());
+        }
+        opened = true;
+    };
     clear_interruption();
     const InterruptionHandlers interruption_handlers;
 
     const auto start = std::chrono::steady_clock::now();
     try {
         definition.run(context);
+    } catch (const std::bad_alloc&) {
+        if (opened) {
+            throw;
+        }
+        throw out_of_memory(config);
     } catch (const InputError&) {
-        if (!restart) { // a refused restart leaves the run directory as it was
+        if (opened && !restart) { // a refused restart leaves the run directory as it was
             remove_partial_output(out, created_here);
         }
         throw;
+    }
+    if (request.check_only) {
+        spdlog::info("case {}: inputs and scene checked ({} mortar, {} fibre, {} boundary "
+                     "particles); nothing written",
+                     name, summary.particles.mortar, summary.particles.fibre,
+                     summary.particles.boundary);
+        return 0;
     }
     summary.wall_time_s =
         context.earlier_wall_time_s +

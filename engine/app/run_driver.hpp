@@ -1,7 +1,8 @@
 #pragma once
 // The run driver: from a parsed command line to a finished run directory. It resolves
-// the case's configuration (defaults < --config file < --set), checks all of it before
-// anything is written, runs the case, and writes the resolved config and the summary.
+// the case's configuration (defaults < --config file < --set), checks all of it (the
+// keys, then the scene the case builds from them: solver/scene_check.hpp) before anything
+// is written, runs the case, and writes the resolved config and the summary.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -17,6 +18,8 @@ struct RunRequest {
     std::optional<std::filesystem::path> out_dir;
     int threads = 1;
     bool print_config_only = false; // --print-config: show, do not run
+    bool check_only = false;        // --check: validate and build the scene, write nothing
+    bool overwrite = false;         // --overwrite: replace the run in out_dir
     // --restart RUN_DIR: continue the run in RUN_DIR from its checkpoint.bin, with its
     // config.toml (the case and every other input come from there).
     std::optional<std::filesystem::path> restart_dir;

@@ -22,5 +22,7 @@ public:
 inline constexpr int exit_bad_input = 2;
 inline constexpr int exit_unstable = 3;
 inline constexpr int exit_output = 4;
+// Any other exception reaching the command line: a bug, reported as "internal error: ...".
+inline constexpr int exit_internal = 5;
 
 } // namespace ecc

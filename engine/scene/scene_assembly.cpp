@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <limits>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
 #include "scene/lattice_fill.hpp"
 
 namespace ecc {
@@ -46,6 +50,13 @@ FlowScene<D> assemble_flow_scene(const SceneGeometry<D>& geometry, const SolverS
 
     const auto eos = TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, s.gravity,
                                                            scene.fill_height);
+    for (int d = 0; d < D; ++d) { // a container narrower than a few spacings at this dx
+        if (!(geometry.fill.upper[d] > geometry.fill.lower[d])) {
+            throw InputError(fmt::format("dx = {}: the fill region holds no lattice cell at this "
+                                         "spacing (lower dx)",
+                                         s.dx));
+        }
+    }
     add_lattice_fill<D>(scene.fluid, geometry.fill.lower, geometry.fill.upper, s.dx,
                         geometry.fill_top, eos, s.gravity, geometry.fill.inside);
     if (fibres) {

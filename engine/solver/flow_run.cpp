@@ -16,6 +16,7 @@
 #include "io/run_summary.hpp"
 #include "solver/progress_rate.hpp"
 #include "solver/run_checkpoint.hpp"
+#include "solver/scene_check.hpp"
 
 namespace ecc {
 
@@ -70,10 +71,14 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
     summary.dimension = D;
     summary.dx = settings.dx;
     summary.h = settings.h;
-    const std::size_t wall_count = scene.walls.size();
+    summary.particles = count_particles(scene.fluid);
+    summary.particles.boundary = scene.walls.size();
+    check_flow_scene<D>(scene, settings); // the validation stage: nothing is written yet
     FlowSolver<D> solver(std::move(scene), settings);
-    summary.particles = count_particles(solver.fluid());
-    summary.particles.boundary = wall_count;
+    if (context.check_only) {
+        return;
+    }
+    context.open_output();
 
     const std::filesystem::path snapshots = context.out_dir / "snapshots";
     create_output_directory(snapshots);

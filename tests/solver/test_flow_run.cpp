@@ -55,6 +55,7 @@ TEST(FlowRun, WritesSnapshotsMonitorsAndTheFibresShape) {
     fs::create_directories(out);
     RunSummary summary;
     RunContext context{config, out, 1, summary};
+    context.open_output = [] {}; // the directory is made above (the run driver's job)
     run_flow<2>(context, std::move(scene), s, FlowMeasurements<2>{});
 
     EXPECT_EQ(summary.status, "ok");
