@@ -62,6 +62,10 @@ void run_slump(RunContext& context) {
         summary.indices["Gamma"] = deformability_index(d, d0);
         if (t500->reached()) {
             summary.indices["t500_s"] = t500->time();
+        } else {
+            summary.not_measured("t500_s", fmt::format("the spread had not reached 500 mm by the "
+                                                       "end of the run, t = {:.4g} s",
+                                                       solver.time()));
         }
         record_flow_stop(*stop, summary);
     };

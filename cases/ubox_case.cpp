@@ -86,6 +86,9 @@ void run(RunContext& context) {
         summary.indices["L"] = 2 * h / h0;
         if (stop->stopped()) {
             summary.indices["levelling_stop_s"] = stop->stop_time();
+        } else {
+            summary.not_measured("levelling_stop_s", "the flow had not stopped by the end of "
+                                                     "the run");
         }
         record_flow_stop(*stop, summary);
         summary.indices["fibres_passed"] =

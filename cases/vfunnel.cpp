@@ -112,12 +112,21 @@ void run(RunContext& context) {
     const auto stop = watch_flow_stop<3>(m, c, scene);
     m.finish = [=](const FlowSolver<3>& solver, RunSummary& summary) {
         summary.indices["discharged_fraction"] = 1 - fraction_above<3>(solver.fluid(), plane);
+        const auto still_held = [&](const char* what) {
+            return fmt::format("the funnel still held {} by the end of the run, t = {:.4g} s", what,
+                               solver.time());
+        };
         if (history->below_half_percent.reached()) {
             summary.indices["t_discharge_s"] = history->below_half_percent.time();
             summary.indices["R"] = 10 / history->below_half_percent.time();
+        } else {
+            summary.not_measured("t_discharge_s", still_held("more than 0.5 % of its fill"));
+            summary.not_measured("R", still_held("more than 0.5 % of its fill"));
         }
         if (history->empty.reached()) {
             summary.indices["t_discharge_100_s"] = history->empty.time();
+        } else {
+            summary.not_measured("t_discharge_100_s", still_held("mortar"));
         }
         summary.indices["max_outlet_speed_m_s"] = history->outlet_speed.value();
         record_flow_stop(*stop, summary);

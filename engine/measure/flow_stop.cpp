@@ -21,6 +21,8 @@ void record_flow_stop(const FlowStopDetector& detector, RunSummary& summary) {
     summary.indices["flow_stopped"] = detector.stopped() ? 1 : 0;
     if (detector.stopped()) {
         summary.indices["flow_stop_s"] = detector.stop_time();
+    } else {
+        summary.not_measured("flow_stop_s", "the flow had not stopped by the end of the run");
     }
 }
 

@@ -18,6 +18,10 @@ void analyse_specimen(const Particles& p, const analysis::SectionsReportInputs& 
     const std::vector<analysis::FibreChain> fibres = specimen_fibres(p, inputs.box);
     summary.indices["sections_fibres"] = static_cast<double>(fibres.size());
     if (fibres.empty()) {
+        for (const char* index : {"sections_orientation_factor_mean",
+                                  "sections_peak_stress_mean_Pa", "sections_peak_stress_min_Pa"}) {
+            summary.not_measured(index, "no fibre in the specimen");
+        }
         return;
     }
     const analysis::SpecimenSections result = analyse_and_report_sections(fibres, inputs, out_dir);
@@ -31,12 +35,20 @@ void analyse_specimen(const Particles& p, const analysis::SectionsReportInputs& 
         peak += section.peak.stress;
         weakest = std::min(weakest, section.peak.stress);
     }
-    summary.indices["sections_orientation_factor_mean"] =
-        crossed > 0 ? theta / static_cast<double>(crossed) : 0;
+    if (crossed > 0) {
+        summary.indices["sections_orientation_factor_mean"] = theta / static_cast<double>(crossed);
+    } else {
+        summary.not_measured("sections_orientation_factor_mean",
+                             "no fibre crosses a section of the specimen");
+    }
     if (!result.sections.empty()) {
         summary.indices["sections_peak_stress_mean_Pa"] =
             peak / static_cast<double>(result.sections.size());
         summary.indices["sections_peak_stress_min_Pa"] = weakest;
+    } else {
+        for (const char* index : {"sections_peak_stress_mean_Pa", "sections_peak_stress_min_Pa"}) {
+            summary.not_measured(index, "the specimen has no section");
+        }
     }
 }
 
