@@ -1,5 +1,6 @@
 #include "app/command_line.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <optional>
@@ -44,7 +45,9 @@ int reporting_errors(Command&& command) {
         report_error(e.what());
         return exit_output;
     } catch (const std::exception& e) {
-        fmt::print(stderr, "ecc_engine: internal error: {}\n", e.what());
+        std::string message = e.what();
+        std::replace(message.begin(), message.end(), '\n', ' '); // one line
+        fmt::print(stderr, "ecc_engine: internal error: {}\n", message);
         return exit_internal;
     }
 }

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/machine_memory.hpp"
 
 namespace ecc {
 
@@ -144,6 +145,14 @@ GeneratedFibres add_fibres(Particles& particles, const FibreParameters& paramete
     const int n = parameters.particles_per_fibre;
     const Real r0 = parameters.rest_length();
     const Real d_min = parameters.min_distance(fill.dx);
+
+    const double needed = static_cast<double>(wanted) * n * bytes_per_particle(D);
+    if (needed > physical_memory_bytes()) { // before reserving for them
+        throw InputError(fmt::format("fibre_count / fibre_volume_fraction: {} fibres of {} "
+                                     "particles would need about {}; this machine has {}",
+                                     wanted, n, format_bytes(needed),
+                                     format_bytes(physical_memory_bytes())));
+    }
 
     GeneratedFibres result;
     result.first_particle = static_cast<ParticleIndex>(particles.size());

@@ -139,6 +139,15 @@ TEST_F(SceneValidationTest, IndicesTheRunDidNotReachAreNullWithTheReason) {
     }
     EXPECT_FALSE(summary["indices"]["neighbour_rebuilds"].is_null());
     EXPECT_FALSE(summary["notes"].contains("neighbour_rebuilds"));
+
+    const fs::path slump = dir_ / "slump";
+    ASSERT_EQ(
+        run("--case slump-mini-2d --set dx=0.004 --set t_end=0.01 --out " + slump.string()).status,
+        0);
+    const auto s = nlohmann::json::parse(slurp(slump / "summary.json"));
+    EXPECT_EQ(s["indices"]["flow_stopped"], 0);
+    EXPECT_TRUE(s["indices"]["flow_stop_s"].is_null());
+    EXPECT_NE(s["notes"]["flow_stop_s"].get<std::string>().find("not stopped"), std::string::npos);
 }
 
 TEST_F(SceneValidationTest, MessagesNameWhatTheUserGave) {

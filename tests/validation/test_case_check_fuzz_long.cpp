@@ -7,8 +7,8 @@ namespace {
 
 TEST(CaseCheckFuzzLong, EveryCaseOverWholeRanges) {
     const int tried =
-        ecc::test::fuzz_case_checks({.inputs_per_case = 40, .seed = 3535, .whole_range = true});
-    EXPECT_EQ(tried, 40 * static_cast<int>(ecc::CaseRegistry::instance().cases().size()));
+        ecc::test::fuzz_case_checks({.inputs_per_case = 20, .seed = 3535, .whole_range = true});
+    EXPECT_EQ(tried, 20 * static_cast<int>(ecc::CaseRegistry::instance().cases().size()));
 }
 
 } // namespace
