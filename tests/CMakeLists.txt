@@ -29,6 +29,10 @@ set(ecc_slow_under_sanitizers_cases
     WorkabilityCases/CaseRunTest.RunsEndToEnd/beam_t50
     WorkabilityCases/CaseRunTest.RunsEndToEnd/beam_t100
     WorkabilityCases/CaseRunTest.RunsEndToEnd/slab_2d)
+# The case-check fuzz: 126 scene builds by the engine, 13 s in Release; it exercises the
+# validation stage that the scene tests of tests/app (SceneValidationTest) cover too.
+set(ecc_slow_under_sanitizers_app
+    CaseCheckFuzz.EveryCaseBuildsOrRefusesInOneLineWritingNothing)
 
 # gtest_discover_tests takes one value per property (a list of labels would be split into
 # separate arguments), so the labels are set by a second ctest script, read after the one
