@@ -72,17 +72,17 @@ void add_step_observer(FlowMeasurements<D>& m, std::function<void(const FlowSolv
     }
 }
 
-// Checks the scene (solver/scene_check.hpp) and builds the solver, then returns if
-// context.check_only; else calls context.open_output() and runs to settings.t_end. Writes
-// snapshots/step_NNNNNN.vtu + snapshots.pvd every output_interval of simulated time, monitors.csv
-// (time_s, dt_s, step, kinetic_energy_J, max_speed_m_s, dt_limit, with fibres their shape
-// statistics, then the case's columns), with fibres fibres.csv (each fibre's shape at the end), and
-// fills the summary. On instability it writes the offending state as
-// snapshots/unstable_step_NNNNNN.vtu, logs the particle, and sets status "stopped: <reason>". Ends
-// early, status "ok", once stop_when says so. Writes checkpoint.bin every checkpoint_interval_min
-// of wall time and at the end; after a SIGINT / SIGTERM (app/interruption.hpp) it ends after the
-// step with a checkpoint and a snapshot, status "interrupted". With context.restart it continues
-// from checkpoint.bin.
+// First checks the scene (solver/scene_check.hpp) and builds the solver; returns there
+// with context.check_only, else calls context.open_output() before its first output.
+// Runs to settings.t_end. Writes snapshots/step_NNNNNN.vtu + snapshots.pvd every
+// output_interval of simulated time, monitors.csv (time_s, dt_s, step, kinetic_energy_J,
+// max_speed_m_s, dt_limit, with fibres their shape statistics, then the case's columns),
+// with fibres fibres.csv (each fibre's shape at the end), and fills the summary. On instability
+// it writes the offending state as snapshots/unstable_step_NNNNNN.vtu, logs the particle,
+// and sets status "stopped: <reason>". Ends early, status "ok", once stop_when says so.
+// Writes checkpoint.bin every checkpoint_interval_min of wall time and at the end; after
+// a SIGINT / SIGTERM (app/interruption.hpp) it ends after the step with a checkpoint and a
+// snapshot, status "interrupted". With context.restart it continues from checkpoint.bin.
 template <int D>
 void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& settings,
               const FlowMeasurements<D>& measurements);
