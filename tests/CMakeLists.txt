@@ -29,7 +29,7 @@ set(ecc_slow_under_sanitizers_cases
     WorkabilityCases/CaseRunTest.RunsEndToEnd/beam_t50
     WorkabilityCases/CaseRunTest.RunsEndToEnd/beam_t100
     WorkabilityCases/CaseRunTest.RunsEndToEnd/slab_2d)
-# The case-check fuzz: 126 scene builds by the engine, 13 s in Release; it exercises the
+# The case-check fuzz: 126 scene builds by the engine, 13 s in Release (30 s beside other tests); it exercises the
 # validation stage that the scene tests of tests/app (SceneValidationTest) cover too.
 set(ecc_slow_under_sanitizers_app
     CaseCheckFuzz.EveryCaseBuildsOrRefusesInOneLineWritingNothing)

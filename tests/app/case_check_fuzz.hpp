@@ -23,8 +23,8 @@ namespace ecc::test {
 struct FuzzPlan {
     int inputs_per_case = 6;
     std::uint64_t seed = 35;
-    // Whether in-range values span each key's whole range (slow: a 100 m mould at a fine dx
-    // builds for minutes) or stay within a factor 4 of the default and at the range's
+    // Whether in-range values span each key's whole range (slower: a 100 m mould builds for
+    // tens of seconds) or stay within a factor 4 of the default and at the range's
     // lower end, with dx no finer than its default unless far too fine to fit in memory.
     bool whole_range = false;
 };

@@ -1,6 +1,6 @@
 // The long fuzz of the validation stage (issue 35): as tests/app/test_case_check_fuzz.cpp,
-// with more inputs per case and in-range values over each key's whole range (the scenes of
-// a range's upper end, a 100 m mould, take minutes to build).
+// with more inputs per case and in-range values over each key's whole range: 420 inputs,
+// 85 s in Release (a range's upper end, a 100 m mould, builds for tens of seconds).
 #include "app/case_check_fuzz.hpp"
 
 namespace {
