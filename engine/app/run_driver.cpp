@@ -147,7 +147,7 @@ int run_case(const RunRequest& original) {
     }
 
     const std::filesystem::path out = request.out_dir.value_or(default_run_directory(name));
-    if (!restart && !request.check_only) {
+    if (!restart) { // with --check too: the run it checks would be refused
         check_output_directory(out, request.overwrite);
     }
 

@@ -107,7 +107,9 @@ TEST_F(SceneValidationTest, AnExistingRunIsRefusedUnlessOverwrite) {
     std::ofstream(out / "snapshots" / "old_step.vtu") << "from the old run";
     std::ofstream(out / "mine.txt") << "not a run's file";
 
-    Result r = run(quick);
+    Result r = run(quick + " --check"); // the check refuses what the run would
+    EXPECT_EQ(r.status, 2) << r.err;
+    r = run(quick);
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--restart " + out.string()), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
