@@ -72,6 +72,8 @@ void add_step_observer(FlowMeasurements<D>& m, std::function<void(const FlowSolv
     }
 }
 
+// First checks the scene (solver/scene_check.hpp) and builds the solver; returns there
+// with context.check_only, else calls context.open_output() before its first output.
 // Runs to settings.t_end. Writes snapshots/step_NNNNNN.vtu + snapshots.pvd every
 // output_interval of simulated time, monitors.csv (time_s, dt_s, step, kinetic_energy_J,
 // max_speed_m_s, dt_limit, with fibres their shape statistics, then the case's columns),
