@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "io/io_test_support.hpp"
@@ -36,6 +37,17 @@ inline Command run_engine(const TempDir& scratch, const std::string& arguments) 
 inline nlohmann::json read_summary(const std::filesystem::path& run_dir) {
     std::ifstream in(run_dir / "summary.json");
     return nlohmann::json::parse(in);
+}
+
+// Runs a case (its arguments) on two threads into scratch / run_name, expects exit 0, and
+// returns the run's summary.
+inline nlohmann::json run_case_summary(const TempDir& scratch, const std::string& arguments,
+                                       const std::string& run_name = "run") {
+    const auto run = scratch / run_name;
+    const Command c =
+        run_engine(scratch, fmt::format("{} --threads 2 --out '{}'", arguments, run.string()));
+    EXPECT_EQ(c.exit_status, 0) << c.err;
+    return read_summary(run);
 }
 
 } // namespace ecc::test

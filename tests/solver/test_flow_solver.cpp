@@ -70,6 +70,29 @@ TEST(FlowSolver, ConservesMassAndLinearMomentumWithoutKernelCorrection) {
     EXPECT_NEAR(after[2], before[2], 1e-6 * before[3]);
 }
 
+// Every particle's position, velocity and density, and the time.
+template <int D>
+std::vector<Real> state_of(const FlowSolver<D>& solver) {
+    std::vector<Real> state;
+    const Particles& p = solver.fluid();
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        for (int d = 0; d < D; ++d) {
+            state.push_back(p.x[d][a]);
+            state.push_back(p.v[d][a]);
+        }
+        state.push_back(p.rho[a]);
+    }
+    state.push_back(solver.time());
+    return state;
+}
+
+void expect_same(const std::vector<Real>& one, const std::vector<Real>& two) {
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        ASSERT_EQ(one[i], two[i]) << "value " << i;
+    }
+}
+
 template <class F>
 std::vector<Real> run_with_threads(int threads, F&& make_solver_and_run) {
     tbb::global_control control(tbb::global_control::max_allowed_parallelism,
@@ -99,24 +122,9 @@ TEST(FlowSolver, SameResultOnOneAndTwoThreads3D) {
         for (int k = 0; k < 200; ++k) {
             solver.step();
         }
-        std::vector<Real> state;
-        const Particles& p = solver.fluid();
-        for (std::size_t a = 0; a < p.size(); ++a) {
-            for (int d = 0; d < 3; ++d) {
-                state.push_back(p.x[d][a]);
-                state.push_back(p.v[d][a]);
-            }
-            state.push_back(p.rho[a]);
-        }
-        state.push_back(solver.time());
-        return state;
+        return state_of(solver);
     };
-    const auto one = run_with_threads(1, run);
-    const auto two = run_with_threads(2, run);
-    ASSERT_EQ(one.size(), two.size());
-    for (std::size_t i = 0; i < one.size(); ++i) {
-        ASSERT_EQ(one[i], two[i]) << "value " << i;
-    }
+    expect_same(run_with_threads(1, run), run_with_threads(2, run));
 }
 
 // The dummy walls' extrapolation and pair terms, density diffusion and the implicit viscous
@@ -143,27 +151,13 @@ TEST(FlowSolver, SameResultOnOneAndTwoThreadsWithDummyWalls) {
         for (int k = 0; k < 200; ++k) {
             solver.step();
         }
-        std::vector<Real> state;
-        const Particles& p = solver.fluid();
-        for (std::size_t a = 0; a < p.size(); ++a) {
-            for (int d = 0; d < 2; ++d) {
-                state.push_back(p.x[d][a]);
-                state.push_back(p.v[d][a]);
-            }
-            state.push_back(p.rho[a]);
-        }
+        std::vector<Real> state = state_of(solver);
         for (const Real pw : solver.dummy_walls().pressure()) {
             state.push_back(pw);
         }
-        state.push_back(solver.time());
         return state;
     };
-    const auto one = run_with_threads(1, run);
-    const auto two = run_with_threads(2, run);
-    ASSERT_EQ(one.size(), two.size());
-    for (std::size_t i = 0; i < one.size(); ++i) {
-        ASSERT_EQ(one[i], two[i]) << "value " << i;
-    }
+    expect_same(run_with_threads(1, run), run_with_threads(2, run));
 }
 
 TEST(StabilityCheck, NamesTheFirstBadParticle) {

@@ -11,11 +11,7 @@ namespace ecc {
 namespace {
 
 nlohmann::json run_case(const test::TempDir& dir, const std::string& arguments) {
-    const auto run = dir / "run";
-    const test::Command c =
-        test::run_engine(dir, fmt::format("{} --threads 2 --out '{}'", arguments, run.string()));
-    EXPECT_EQ(c.exit_status, 0) << c.err;
-    return test::read_summary(run);
+    return test::run_case_summary(dir, arguments);
 }
 
 // Newtonian Poiseuille flow. The bulk: the curvature of the least-squares parabola within

@@ -87,7 +87,7 @@ template <int D>
 void expect_hydrostatic(const FlowSolver<D>& solver) {
     const Real dx = solver.settings().dx, rho_g = 1000 * 9.81;
     const auto layers = hydrostatic_layers<D>(solver.fluid(), dx, rho_g, 0);
-    ASSERT_GE(layers.size(), 16u);
+    ASSERT_GE(layers.size(), 14u); // the 2D column has 40 rows, the 3D one 16
     const Real bottom = layers.front().expected;
     EXPECT_NEAR(layers.front().mean, bottom, 0.02 * bottom) << "the wall row";
     for (const PressureLayer& layer : layers) {
@@ -231,14 +231,6 @@ TEST(DensityDiffusion, FourtakasLeavesTheHydrostaticColumnAlone) {
         << largest_fourtakas << " against " << largest_molteni;
 }
 
-nlohmann::json run_case(const test::TempDir& dir, const std::string& arguments) {
-    const auto run = dir / "run";
-    const test::Command c =
-        test::run_engine(dir, fmt::format("{} --threads 2 --out '{}'", arguments, run.string()));
-    EXPECT_EQ(c.exit_status, 0) << c.err;
-    return test::read_summary(run);
-}
-
 // Poiseuille flow between dummy plates (H = 20 and 40 dx, the pair viscous form): within
 // 2 % (L2) of the no-slip parabola, and the wall's slip smaller at the finer spacing.
 // Measured at H = 20 / 40 / 80 dx: L2 0.33 / 0.40 / 0.57 %, slip 0.55 / 0.07 / 0.04 % of
@@ -248,9 +240,10 @@ nlohmann::json run_case(const test::TempDir& dir, const std::string& arguments) 
 TEST(DummyWalls, PoiseuilleProfileIsTheNoSlipParabola) {
     const test::TempDir dir;
     const std::string base = "--case poiseuille-2d --set wall_model=dummy --set viscous_form=pair";
-    const auto coarse = run_case(dir, base)["indices"];
-    const auto fine = run_case(dir, base + " --set dx=0.0005")["indices"];
-    const auto implicit = run_case(dir, base + " --set viscosity_solver=implicit")["indices"];
+    const auto coarse = test::run_case_summary(dir, base, "coarse")["indices"];
+    const auto fine = test::run_case_summary(dir, base + " --set dx=0.0005", "fine")["indices"];
+    const auto implicit = test::run_case_summary(dir, base + " --set viscosity_solver=implicit",
+                                                 "implicit")["indices"];
     EXPECT_LT(coarse["profile_error_l2"].get<double>(), 0.02);
     EXPECT_LT(fine["profile_error_l2"].get<double>(), 0.02);
     EXPECT_LT(implicit["profile_error_l2"].get<double>(), 0.02);
@@ -261,8 +254,8 @@ TEST(DummyWalls, PoiseuilleProfileIsTheNoSlipParabola) {
 // Couette flow between dummy plates: the whole profile within 1 % (L2) of the linear one.
 TEST(DummyWalls, CouetteProfileIsLinear) {
     const test::TempDir dir;
-    const auto summary =
-        run_case(dir, "--case couette-2d --set wall_model=dummy --set viscous_form=pair");
+    const auto summary = test::run_case_summary(
+        dir, "--case couette-2d --set wall_model=dummy --set viscous_form=pair");
     ASSERT_EQ(summary["status"], "ok");
     EXPECT_LT(summary["indices"]["profile_error_l2"].get<double>(), 0.01);
     EXPECT_LT(summary["indices"]["shear_rate_error"].get<double>(), 0.01);
