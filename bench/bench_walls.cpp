@@ -1,6 +1,6 @@
 // What the dummy-particle walls (walls.md section 1) cost beside model.md's repulsive wall,
 // side by side in one run:
-//   WallForceEvaluation/wall: one evaluation of DualSPHysics's 3D dam break (171k water
+//   WallForceEvaluation/wall: one evaluation of DualSPHysics's 3D dam break (128k water
 //     particles at dp = 8.5 mm, h = 1.732 dp; cases/dambreak_3d_scene.hpp), 2 threads,
 //     wall 0 repulsive, 1 dummy (with the dummies' extrapolation; density diffusion off in
 //     both, so only the wall differs);
