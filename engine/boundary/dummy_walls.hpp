@@ -13,7 +13,7 @@
 //
 // Choices where walls.md is silent:
 // - p_w is clipped at 0 from below: a dummy under tension would hold free-surface fluid to
-//   the wall (the sticking DualSPHysics's mDBC and SPHinXsys avoid the same way).
+//   the wall.
 // - a_wall = 0: the parts of the cases move at constant speed (lift, gate) or not at all.
 // - a removed part's dummies (acting = 0) carry zero mass, so they drop out of every sum.
 // - continuity and the strain rate see the dummy at v*_w (PySPH's Adami scheme), so the
