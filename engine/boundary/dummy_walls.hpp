@@ -59,12 +59,16 @@ public:
         }
     };
 
-    void resize(std::size_t n) { rows_.assign(width * n, Real(0)); }
+    void resize(std::size_t n) { rows_.resize(width * n); }
+    // Row k whole (the padding set to 0), so that resize() need not clear the rows.
     void write(std::size_t k, const Row& r) {
         Real* row = rows_.data() + width * k;
         row[pressure_column] = r.pressure_term;
         for (int d = 0; d < D; ++d) {
             row[wall_velocity_column + d] = r.wall_velocity[d];
+        }
+        for (int c = wall_velocity_column + D; c < width; ++c) {
+            row[c] = 0;
         }
     }
     const Real* row(ParticleIndex k) const { return rows_.data() + width * std::size_t{k}; }
