@@ -1,7 +1,8 @@
-// poiseuille-2d, bingham-poiseuille-2d, couette-2d: flows between two plates, periodic
-// along x (verification of the viscous term, the rheology, the strain-rate pass and the
-// wall friction; model.md sections 2-4). Each runs to its steady state and compares the
-// row-averaged velocity profile u(z) with the exact one, the plates at z = 0 and z = H:
+// poiseuille-2d, poiseuille-3d, bingham-poiseuille-2d, couette-2d: flows between two plates,
+// periodic along x (3D: and y), verification of the viscous term, the rheology, the
+// strain-rate pass and the walls (model.md sections 2-4, walls.md). Each runs to its steady
+// state and compares the row-averaged velocity profile u(z) with the exact one, the plates
+// at z = 0 and z = H:
 //   poiseuille-2d          Newtonian, driven by a body force g_x:
 //                            u = g_x/(2 nu) z (H - z)
 //   bingham-poiseuille-2d  Cross model, mu_0 = 1000 mu_B (model.md section 2), against the
@@ -9,6 +10,12 @@
 //                          half-width, u = rho g_x/(2 mu_B) (H^2/4 - y^2) - tau_B/mu_B (H/2 - y)
 //                          for y >= y0, and u(y0) in the plug
 //   couette-2d             Newtonian, the top plate sliding at U: u = U z / H, shear rate U/H
+//
+// With wall_slip = interface (dummy walls, walls.md section 2) each exact profile slips at
+// the plates: the body-force channels by u_s = max(0, tau_w - tau_0i) / eta_i with
+// tau_w = rho g_x H / 2 (the force balance), added to the whole profile; Couette by
+// u_s = max(0, mu U / H - tau_0i) / (eta_i + 2 mu / H) at each plate, the profile
+// u_s + (U - 2 u_s) z / H.
 //
 // The problems are scale-free; the defaults are chosen for speed (H = 20 dx, a few
 // thousand steps): a viscous liquid (nu = 1e-3 m^2/s), Reynolds number ~1, no
@@ -41,7 +48,8 @@
 // neighbourhoods cycle (a row offset of dx every ~0.5 s), and the profile with them
 // (profile_error_l2 between 0.107 and 0.146 over t = 0.3-1 s at H = 20 dx).
 //
-// Indices: profile_error_l2 (|| u - u_exact || / || u_exact || over the rows), and
+// Indices: profile_error_l2 (|| u - u_exact || / || u_exact || over the rows),
+// wall_slip_exact_m_s (u_s of the exact profile, 0 without slip), and
 // poiseuille: u_max_m_s, u_max_exact_m_s, and the least-squares fit u = slip + b z (H - z)
 // over the particles: curvature_error |b - g_x/(2 nu)| / (g_x/(2 nu)) (the bulk viscous
 // term) and wall_slip_m_s (the wall model); bingham: plug_half_width_m (where the shear
@@ -60,6 +68,7 @@
 
 #include "app/case_registry.hpp"
 #include "boundary/dummy_sampling.hpp"
+#include "core/error.hpp"
 #include "io/csv_table.hpp"
 #include "measure/channel_profile.hpp"
 #include "measure/cross_channel_solution.hpp"
@@ -82,10 +91,10 @@ CrossChannel cross_channel_defaults(const SolverDefaults& d, Real acceleration, 
             .height = height};
 }
 
-ParameterSchema channel_parameters(Channel kind) {
-    SolverDefaults d = default_solver_settings(2);
+ParameterSchema channel_parameters(Channel kind, int dimension) {
+    SolverDefaults d = default_solver_settings(dimension);
     d.dx = 0.001;
-    d.h_over_dx = 1.3;
+    d.h_over_dx = dimension == 2 ? 1.3 : 1.5;
     d.output_interval = 0.02;
     d.rheology = kind == Channel::bingham ? "cross" : "newtonian";
     d.rho0 = 1000;
@@ -111,6 +120,10 @@ ParameterSchema channel_parameters(Channel kind) {
     s.real("channel_height", height, "m", "H: gap between the plates", 1e-4, 10.0)
         .real("channel_length", 0.016, "m", "L: the period along x (at least 3 (2h + skin))", 1e-4,
               10.0);
+    if (dimension == 3) {
+        s.real("channel_width", 0.012, "m", "W: the period along y (at least 3 (2h + skin))", 1e-4,
+               10.0);
+    }
     if (kind == Channel::couette) {
         s.real("plate_speed", 0.05, "m/s", "U: velocity of the top plate along x", 1e-6, 100.0);
     } else {
@@ -137,56 +150,84 @@ ChannelCase read_channel(const Config& c, Channel kind) {
     return ch;
 }
 
+// The slip u_s of the exact profile at each plate (the header's formulas; 0 without slip).
+Real exact_wall_slip(Channel kind, const ChannelCase& ch, const SolverSettings& s) {
+    if (s.wall_slip != WallSlip::interface) {
+        return 0;
+    }
+    const Real rho = s.material.density, mu = s.material.plastic_viscosity, H = ch.height;
+    const Real tau0 = s.wall_yield_stress, eta = s.wall_slip_coefficient;
+    if (kind == Channel::couette) {
+        return std::max(Real(0), mu * ch.speed / H - tau0) / (eta + 2 * mu / H);
+    }
+    const Real wall_stress = rho * ch.acceleration * H / 2;
+    if (wall_stress <= tau0) {
+        return 0;
+    }
+    if (!(eta > 0)) {
+        throw InputError("wall_slip_coefficient = 0 with wall_yield_stress below the wall "
+                         "stress rho g_x H / 2: free slip, the channel has no steady state");
+    }
+    return (wall_stress - tau0) / eta;
+}
+
 // The exact steady profile u(z) (the header's formulas).
 std::function<Real(Real)> exact_profile(Channel kind, const ChannelCase& ch,
                                         const SolverSettings& s) {
     const Real rho = s.material.density, mu = s.material.plastic_viscosity, H = ch.height;
+    const Real u_s = exact_wall_slip(kind, ch, s);
     switch (kind) {
     case Channel::poiseuille:
-        return [=](Real z) { return ch.acceleration * rho / (2 * mu) * z * (H - z); };
+        return [=](Real z) { return u_s + ch.acceleration * rho / (2 * mu) * z * (H - z); };
     case Channel::couette:
-        return [=](Real z) { return ch.speed * z / H; };
+        return [=](Real z) { return u_s + (ch.speed - 2 * u_s) * z / H; };
     case Channel::bingham: {
         const Real tau = s.material.yield_stress, g = ch.acceleration;
         const Real y0 = std::min(tau / (rho * g), H / 2);
         return [=](Real z) {
             const Real y = std::max(std::abs(z - H / 2), y0);
-            return rho * g / (2 * mu) * (H * H / 4 - y * y) - tau / mu * (H / 2 - y);
+            return u_s + rho * g / (2 * mu) * (H * H / 4 - y * y) - tau / mu * (H / 2 - y);
         };
     }
     }
     return {};
 }
 
+template <int D>
 void run_channel(RunContext& context, Channel kind) {
     const Config& config = context.config;
-    const SolverSettings s = read_solver_settings(config, 2);
+    const SolverSettings s = read_solver_settings(config, D);
     const ChannelCase ch = read_channel(config, kind);
     ChannelGeometry geometry;
     geometry.length = config.real("channel_length");
+    if constexpr (D == 3) {
+        geometry.width = config.real("channel_width");
+    }
     geometry.height = ch.height;
     geometry.dx = s.dx;
     geometry.top_speed = ch.speed;
     const auto eos =
         TaitEquationOfState::from_fill_height(s.material.density, s.coef_c, s.gravity, ch.height);
     const int layers = s.wall_model == WallModel::dummy ? dummy_layer_count(s.h, s.dx) : 0;
-    FlowScene<2> scene = periodic_channel_2d(geometry, eos, s.h, layers);
-    scene.body_force = {ch.acceleration, 0};
+    FlowScene<D> scene = periodic_channel<D>(geometry, eos, s.h, layers);
+    scene.body_force.fill(0);
+    scene.body_force[0] = ch.acceleration;
 
     const auto exact = exact_profile(kind, ch, s);
-    const auto profile_of = [=](const FlowSolver<2>& solver) {
+    const auto profile_of = [=](const FlowSolver<D>& solver) {
         return channel_profile(solver.fluid(), solver.fields().shear_rate, s.dx, ch.height);
     };
-    FlowMeasurements<2> m;
+    FlowMeasurements<D> m;
     m.columns = {"profile_error_l2", "u_centre_m_s"};
-    m.sample = [=](const FlowSolver<2>& solver) {
+    m.sample = [=](const FlowSolver<D>& solver) {
         const ChannelProfile p = profile_of(solver);
         return std::vector<Real>{relative_l2_error(p, exact), p.u[p.u.size() / 2]};
     };
     const std::filesystem::path out_dir = context.out_dir;
-    m.finish = [=](const FlowSolver<2>& solver, RunSummary& summary) {
+    m.finish = [=](const FlowSolver<D>& solver, RunSummary& summary) {
         const ChannelProfile p = profile_of(solver);
         summary.indices["profile_error_l2"] = relative_l2_error(p, exact);
+        summary.indices["wall_slip_exact_m_s"] = exact_wall_slip(kind, ch, s);
         CsvTable table({"z_m", "u_m_s", "u_exact_m_s", "shear_rate_1_s"});
         for (std::size_t j = 0; j < p.z.size(); ++j) {
             table.add_row({p.z[j], p.u[j], exact(p.z[j]), p.shear_rate[j]});
@@ -234,28 +275,35 @@ void run_channel(RunContext& context, Channel kind) {
             summary.indices["shear_rate_error"] = std::abs(measured - imposed) / imposed;
         }
     };
-    run_flow<2>(context, std::move(scene), s, m);
+    run_flow<D>(context, std::move(scene), s, m);
 }
 
 const RegisterCase poiseuille{{
     .name = "poiseuille-2d",
     .description = "Verification: Newtonian flow between plates, driven by a body force",
-    .parameters = [] { return channel_parameters(Channel::poiseuille); },
-    .run = [](RunContext& c) { run_channel(c, Channel::poiseuille); },
+    .parameters = [] { return channel_parameters(Channel::poiseuille, 2); },
+    .run = [](RunContext& c) { run_channel<2>(c, Channel::poiseuille); },
+}};
+
+const RegisterCase poiseuille_3d{{
+    .name = "poiseuille-3d",
+    .description = "Verification: Newtonian flow between plates, periodic in x and y",
+    .parameters = [] { return channel_parameters(Channel::poiseuille, 3); },
+    .run = [](RunContext& c) { run_channel<3>(c, Channel::poiseuille); },
 }};
 
 const RegisterCase bingham_poiseuille{{
     .name = "bingham-poiseuille-2d",
     .description = "Verification: Cross-model (mu_0 = 1000 mu_B) flow between plates",
-    .parameters = [] { return channel_parameters(Channel::bingham); },
-    .run = [](RunContext& c) { run_channel(c, Channel::bingham); },
+    .parameters = [] { return channel_parameters(Channel::bingham, 2); },
+    .run = [](RunContext& c) { run_channel<2>(c, Channel::bingham); },
 }};
 
 const RegisterCase couette{{
     .name = "couette-2d",
     .description = "Verification: simple shear between a fixed and a sliding plate",
-    .parameters = [] { return channel_parameters(Channel::couette); },
-    .run = [](RunContext& c) { run_channel(c, Channel::couette); },
+    .parameters = [] { return channel_parameters(Channel::couette, 2); },
+    .run = [](RunContext& c) { run_channel<2>(c, Channel::couette); },
 }};
 
 } // namespace

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "boundary/wall_sampling.hpp"
-
 namespace ecc {
 
 namespace {
@@ -151,6 +149,72 @@ std::vector<BoundarySample> dummy_vertical_cylinder(const Vec3& base_centre, Rea
                 out.push_back(
                     dummy_at({base_centre[0] + r * normal[0], base_centre[1] + r * normal[1], z},
                              normal, radius - r, 3, dx));
+            }
+        }
+    }
+    return out;
+}
+
+std::vector<BoundarySample> dummy_segment(const Vec3& a, const Vec3& b, Real dx,
+                                          const Vec3& toward_fluid, int layers) {
+    const std::vector<BoundarySample> ends = sample_segment(a, b, dx, toward_fluid);
+    const int cells = static_cast<int>(ends.size()) - 1;
+    std::vector<BoundarySample> centres(ends.begin(), ends.end() - 1);
+    for (int i = 0; i < cells; ++i) {
+        centres[i].position = 0.5 * (ends[i].position + ends[i + 1].position);
+    }
+    return dummy_layers(centres, dx, layers);
+}
+
+std::vector<BoundarySample> dummy_cone_frustum(const Vec3& base_centre, Real bottom_radius,
+                                               Real top_radius, Real height, Real dx,
+                                               SurfaceFacing facing, int layers) {
+    const Real widening = top_radius - bottom_radius;
+    const Real slant = std::hypot(widening, height);
+    const int cells = sample_intervals(slant, dx);
+    // The surface normal toward the fluid, in (radial, vertical) components (as in
+    // sample_cone_frustum); the layers lie along its opposite.
+    const Real sign = facing == SurfaceFacing::outward ? 1 : -1;
+    const Real normal_radial = sign * height / slant, normal_vertical = -sign * widening / slant;
+    std::vector<BoundarySample> out;
+    for (int j = 0; j < cells; ++j) {
+        const Real f = (j + 0.5) / cells;
+        for (int k = 0; k < layers; ++k) {
+            const Real depth = (k + 0.5) * dx;
+            const Real r = bottom_radius + f * widening - depth * normal_radial;
+            const Real z = base_centre[2] + f * height - depth * normal_vertical;
+            if (r <= 0) {
+                continue;
+            }
+            const long count = std::max(3L, std::lround(2 * std::numbers::pi * r / dx));
+            for (long i = 0; i < count; ++i) {
+                const Real angle = 2 * std::numbers::pi * static_cast<Real>(i) / count;
+                const Real c = std::cos(angle), s = std::sin(angle);
+                out.push_back(dummy_at({base_centre[0] + r * c, base_centre[1] + r * s, z},
+                                       {normal_radial * c, normal_radial * s, normal_vertical},
+                                       depth, 3, dx));
+            }
+        }
+    }
+    return out;
+}
+
+std::vector<BoundarySample> dummy_annulus(const Vec3& base_centre, Real r_inner, Real r_outer,
+                                          Real dx, int vertical_side, int layers) {
+    const int cells = sample_intervals(r_outer - r_inner, dx);
+    const Vec3 normal{0, 0, static_cast<Real>(vertical_side)};
+    std::vector<BoundarySample> out;
+    for (int j = 0; j < cells; ++j) {
+        const Real r = r_inner + (j + 0.5) * (r_outer - r_inner) / cells;
+        const long count = std::max(3L, std::lround(2 * std::numbers::pi * r / dx));
+        for (int k = 0; k < layers; ++k) {
+            const Real depth = (k + 0.5) * dx;
+            for (long i = 0; i < count; ++i) {
+                const Real angle = 2 * std::numbers::pi * static_cast<Real>(i) / count;
+                out.push_back(dummy_at({base_centre[0] + r * std::cos(angle),
+                                        base_centre[1] + r * std::sin(angle),
+                                        base_centre[2] - depth * vertical_side},
+                                       normal, depth, 3, dx));
             }
         }
     }

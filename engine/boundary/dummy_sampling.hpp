@@ -25,12 +25,22 @@
 
 #include "boundary/boundary_particles.hpp"
 #include "boundary/vec3.hpp"
+#include "boundary/wall_sampling.hpp"
 #include "core/real.hpp"
 
 namespace ecc {
 
 // ceil(2h / dx): the layers that cover the support 2h (3 at h = 1.3 dx, 3 at 1.5 dx).
 int dummy_layer_count(Real h, Real dx);
+
+// How far behind a dummy's face a fluid particle may be and still see the dummy: dx / 2.
+// A particle pressed onto a wall may pass its face a little; were it then to lose the
+// wall's dummies it would fall through. A thin solid wetted on both faces (the U-box's
+// partition, 10 mm) keeps the fluid of its other face, which is at least its thickness +
+// dx / 2 behind this face, out of reach.
+inline Real dummy_face_margin(Real dx) {
+    return dx / 2;
+}
 
 // The open box of wall_sampling.hpp's sample_open_box_2d/3d (dimension 2: components 0 and
 // 1, the vertical last), as a dummy shell `layers` thick, up to upper's vertical coordinate.
@@ -44,6 +54,26 @@ std::vector<BoundarySample> dummy_solid_box(const Vec3& lower, const Vec3& upper
 // A solid vertical cylinder (a bar, 3D) from base_centre up `height`, wetted outside.
 std::vector<BoundarySample> dummy_vertical_cylinder(const Vec3& base_centre, Real radius,
                                                     Real height, Real dx, int layers);
+
+// A 2D segment from a to b, the fluid on toward_fluid's side, as `layers` rows of dummies
+// behind it at the centres of its cells (n = sample_intervals cells of length |b - a| / n):
+// the rows end dx / 2 inside the segment's ends, so that fluid passing round an end (under
+// a lifted cone) does not meet a dummy beyond the solid.
+std::vector<BoundarySample> dummy_segment(const Vec3& a, const Vec3& b, Real dx,
+                                          const Vec3& toward_fluid, int layers);
+
+// The lateral surface of a vertical cone frustum (wall_sampling.hpp's sample_cone_frustum),
+// as `layers` rings of dummies behind it at the centres of its slant cells, each ring with
+// the count of its own radius. `facing` is the side the fluid is on.
+std::vector<BoundarySample> dummy_cone_frustum(const Vec3& base_centre, Real bottom_radius,
+                                               Real top_radius, Real height, Real dx,
+                                               SurfaceFacing facing, int layers);
+
+// A horizontal annulus r_inner <= r <= r_outer at base_centre's height (3D), the fluid on
+// the side `vertical_side` (+1 above, -1 below), as `layers` rings of dummies behind it at
+// the centres of its radial cells: the rim of a thin conical sheet.
+std::vector<BoundarySample> dummy_annulus(const Vec3& base_centre, Real r_inner, Real r_outer,
+                                          Real dx, int vertical_side, int layers);
 
 // Every surface sample extruded into `layers` dummies behind it (2D samples: components 0
 // and 1).

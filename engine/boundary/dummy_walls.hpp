@@ -6,6 +6,8 @@
 //     p_w   = ( sum_f p_f W_wf + (g - a_wall) . sum_f rho_f r_wf W_wf ) / sum_f W_wf
 //     rho_w = rho0 (p_w / B + 1)^(1/gamma)            (the Tait law inverted)
 //     v*_w  = 2 v_wall - sum_f v_f W_wf / sum_f W_wf  (no slip)
+//     v*_w  with the interface law: its normal part as above, its tangential part from the
+//           fitted wall profile (boundary/wall_slip.hpp)
 //
 // and a dummy with no fluid neighbour p_w = 0, rho_w = rho0, v*_w = v_wall. The passes then
 // read a dummy as any neighbour, from rows of the fluid's layout (x, v*, rho_w, m_w) plus a
@@ -20,11 +22,13 @@
 //   gradient pass treats it as a fluid neighbour; the artificial viscosity sees v_wall.
 #include <algorithm>
 #include <array>
+#include <type_traits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "boundary/boundary_particles.hpp"
+#include "boundary/wall_slip.hpp"
 #include "core/aligned_vector.hpp"
 #include "core/real.hpp"
 #include "neighbours/neighbour_list.hpp"
@@ -90,14 +94,20 @@ struct DummyNeighbours {
 template <int D>
 class DummyWalls {
 public:
-    // From the fluid's packed rows and pressure, through `sources` (each dummy's fluid
-    // neighbours), for the walls' current positions and velocities.
-    template <class Kernel>
+    // The fluid as the extrapolation reads it: packed rows, pressure, and (for the
+    // interface law) the last evaluation's effective viscosity.
+    struct Fluid {
+        const pair_loop::PackedNeighbours<D>& rows;
+        const AlignedVector<Real>& pressure;
+        const AlignedVector<Real>& viscosity;
+    };
+
+    // From the fluid, through `sources` (each dummy's fluid neighbours), for the walls'
+    // current positions and velocities; `slip` is NoSlip or InterfaceSlip.
+    template <class Kernel, class Slip>
     void extrapolate(const BoundaryParticles& walls, const NeighbourList<D>& sources,
-                     const pair_loop::PackedNeighbours<D>& fluid,
-                     const AlignedVector<Real>& fluid_pressure, const Kernel& w,
-                     const TaitEquationOfState& eos, const std::array<Real, D>& body_force,
-                     Real dummy_mass) {
+                     const Fluid& fluid, const Kernel& w, const TaitEquationOfState& eos,
+                     const std::array<Real, D>& body_force, Real dummy_mass, const Slip& slip) {
         const std::size_t n = walls.size();
         pressure_.resize(n);
         density_.resize(n);
@@ -108,8 +118,8 @@ public:
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
                           [&](const tbb::blocked_range<std::size_t>& r) {
                               for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                                  extrapolate_one(walls, sources, fluid, fluid_pressure, w, eos,
-                                                  body_force, k);
+                                  extrapolate_one(walls, sources, fluid, w, eos, body_force, slip,
+                                                  k);
                               }
                           });
         rows_.pack_rows(n, [&](std::size_t k, std::array<Real, D>& x, std::array<Real, D>& v,
@@ -129,17 +139,22 @@ public:
     const AlignedVector<Real>& pressure() const { return pressure_; }
 
 private:
-    template <class Kernel>
+    struct NoMoments {};
+
+    template <class Kernel, class Slip>
     void extrapolate_one(const BoundaryParticles& walls, const NeighbourList<D>& sources,
-                         const pair_loop::PackedNeighbours<D>& fluid,
-                         const AlignedVector<Real>& fluid_pressure, const Kernel& w,
-                         const TaitEquationOfState& eos, const std::array<Real, D>& body_force,
+                         const Fluid& fluid, const Kernel& w, const TaitEquationOfState& eos,
+                         const std::array<Real, D>& body_force, [[maybe_unused]] const Slip& slip,
                          std::size_t k) {
         using T = pair_loop::Batch;
-        std::array<Real, D> xw;
+        constexpr bool slips = std::is_same_v<Slip, InterfaceSlip>;
+        std::array<Real, D> xw, normal, v_wall;
         for (int d = 0; d < D; ++d) {
             xw[d] = walls.x[d][k];
+            normal[d] = walls.normal[d][k];
+            v_wall[d] = walls.v[d][k];
         }
+        [[maybe_unused]] std::conditional_t<slips, SlipMoments<D>, NoMoments> moments;
         T weight(0), pressure(0);
         std::array<T, D> hydrostatic, velocity;
         hydrostatic.fill(T(0));
@@ -147,7 +162,7 @@ private:
         pair_loop::for_each_neighbour(
             sources, static_cast<ParticleIndex>(k),
             [&](const pair_loop::Gathered& f, const auto& shift) {
-                const auto nb = pair_loop::load_fields<T>(fluid, f);
+                const auto nb = pair_loop::load_fields<T>(fluid.rows, f);
                 std::array<T, D> r; // r_wf = r_w - r_f
                 T r2(0);
                 for (int d = 0; d < D; ++d) {
@@ -156,28 +171,45 @@ private:
                 }
                 const T kernel = w.value(xsimd::sqrt(r2));
                 weight = weight + kernel;
-                pressure = pressure + pair_loop::load<T>(fluid_pressure, f) * kernel;
+                pressure = pressure + pair_loop::load<T>(fluid.pressure, f) * kernel;
                 for (int d = 0; d < D; ++d) {
                     hydrostatic[d] = hydrostatic[d] + nb.rho * r[d] * kernel;
                     velocity[d] = velocity[d] + nb.v[d] * kernel;
                 }
+                if constexpr (slips) { // z: the height above the face, -r . n - depth
+                    T z(-walls.depth[k]);
+                    for (int d = 0; d < D; ++d) {
+                        z = z - r[d] * normal[d];
+                    }
+                    moments.add(kernel, z, nb.v, pair_loop::load<T>(fluid.viscosity, f));
+                }
             });
         const Real sum = pair_loop::total(weight);
         typename DummyTerms<D>::Row row;
-        for (int d = 0; d < D; ++d) {
-            row.wall_velocity[d] = walls.v[d][k];
-        }
+        row.wall_velocity = v_wall;
         if (!(sum > 0)) {
             pressure_[k] = 0;
             density_[k] = eos.rho0();
             for (int d = 0; d < D; ++d) {
-                velocity_[d][k] = walls.v[d][k];
+                velocity_[d][k] = v_wall[d];
             }
         } else {
             Real p = pair_loop::total(pressure);
             for (int d = 0; d < D; ++d) {
                 p += body_force[d] * pair_loop::total(hydrostatic[d]);
-                velocity_[d][k] = 2 * walls.v[d][k] - pair_loop::total(velocity[d]) / sum;
+                velocity_[d][k] = 2 * v_wall[d] - pair_loop::total(velocity[d]) / sum;
+            }
+            if constexpr (slips) { // the tangential part: the wall profile at the dummy
+                const WallProfile<D> profile = wall_profile<D>(moments, sum, normal, v_wall, slip);
+                const std::array<Real, D> u = profile.at(-walls.depth[k]);
+                Real mirror_n = 0, wall_n = 0;
+                for (int d = 0; d < D; ++d) {
+                    mirror_n += velocity_[d][k] * normal[d];
+                    wall_n += v_wall[d] * normal[d];
+                }
+                for (int d = 0; d < D; ++d) {
+                    velocity_[d][k] = mirror_n * normal[d] + v_wall[d] - wall_n * normal[d] + u[d];
+                }
             }
             pressure_[k] = std::max(Real(0), p / sum);
             density_[k] = eos.density(pressure_[k]);

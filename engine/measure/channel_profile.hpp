@@ -19,18 +19,20 @@ struct ChannelProfile {
 };
 
 // Rows of thickness dx from z = 0 up to `height`; a particle belongs to the row its height
-// falls in. shear_rate holds pass 1's shear rate of every fluid particle.
+// falls in. shear_rate holds pass 1's shear rate of every fluid particle. The height is the
+// last axis (2D: 1, 3D: 2), the flow along the first.
 inline ChannelProfile channel_profile(const Particles& p, std::span<const Real> shear_rate, Real dx,
                                       Real height) {
+    const int vertical = p.dimension() - 1;
     const int rows = static_cast<int>(std::lround(height / dx));
     std::vector<Real> z(rows, 0), u(rows, 0), gdot(rows, 0);
     std::vector<int> count(rows, 0);
     for (std::size_t a = 0; a < p.size(); ++a) {
-        const int j = static_cast<int>(std::floor(p.x[1][a] / dx));
+        const int j = static_cast<int>(std::floor(p.x[vertical][a] / dx));
         if (j < 0 || j >= rows) {
             continue;
         }
-        z[j] += p.x[1][a];
+        z[j] += p.x[vertical][a];
         u[j] += p.v[0][a];
         gdot[j] += shear_rate[a];
         ++count[j];
@@ -55,10 +57,11 @@ struct ParabolaFit {
 };
 
 inline ParabolaFit parabola_fit(const Particles& p, Real height) {
+    const int vertical = p.dimension() - 1;
     Real sx = 0, sy = 0, sxx = 0, sxy = 0;
     const auto n = static_cast<Real>(p.size());
     for (std::size_t a = 0; a < p.size(); ++a) {
-        const Real x = p.x[1][a] * (height - p.x[1][a]), y = p.v[0][a];
+        const Real x = p.x[vertical][a] * (height - p.x[vertical][a]), y = p.v[0][a];
         sx += x;
         sy += y;
         sxx += x * x;

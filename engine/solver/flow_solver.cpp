@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include "boundary/dummy_sampling.hpp"
 #include "boundary/motion.hpp"
 #include "fibres/implicit_links.hpp"
 #include "fibres/link_forces.hpp"
@@ -153,9 +154,19 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                         // The dummies' extrapolation is timed with pass 1, which it precedes.
                         ScopedPhase timed(phase_times_, Phase::gradient_pass);
                         if (settings_.wall_model == WallModel::dummy) {
-                            dummy_walls_.extrapolate(scene_.walls, dummy_sources_, packed_,
-                                                     scene_.fluid.p, w, models_.eos,
-                                                     scene_.body_force, dummy_mass_);
+                            const typename DummyWalls<D>::Fluid fluid{packed_, scene_.fluid.p,
+                                                                      fields_.mu_eff};
+                            auto extrapolate = [&](const auto& slip) {
+                                dummy_walls_.extrapolate(scene_.walls, dummy_sources_, fluid, w,
+                                                         models_.eos, scene_.body_force,
+                                                         dummy_mass_, slip);
+                            };
+                            if (settings_.wall_slip == WallSlip::interface) {
+                                extrapolate(InterfaceSlip{settings_.wall_yield_stress,
+                                                          settings_.wall_slip_coefficient});
+                            } else {
+                                extrapolate(NoSlip{});
+                            }
                         }
                         std::visit(
                             [&](const auto& law) {
@@ -219,14 +230,16 @@ void FlowSolver<D>::build_neighbour_lists() {
 // With dummy walls the dummies are neighbours within the support, both ways (the fluid's
 // dummies for the passes, each dummy's fluid for its extrapolation), and the repulsive
 // wall's list is empty; with repulsive walls the dummies' lists are. A fluid particle and
-// a dummy are neighbours only if the fluid particle is in front of the dummy's face
-// ((x_f - x_w) . n_w > depth_w, walls.md section 1): a thin solid sampled on both faces
-// (the U-box's partition), whose layers reach through it, then passes no pressure.
+// a dummy are neighbours only if the fluid particle is in front of the dummy's face, or
+// less than dummy_face_margin behind it ((x_f - x_w) . n_w > depth_w - dx / 2, walls.md
+// section 1): a thin solid sampled on both faces (the U-box's partition), whose layers
+// reach through it, then passes no pressure.
 template <int D>
 void FlowSolver<D>::build_wall_neighbour_list() {
     const Real radius = grid_.support() + grid_.skin();
     if (settings_.wall_model == WallModel::dummy) {
         const BoundaryParticles& walls = scene_.walls;
+        const Real margin = dummy_face_margin(settings_.dx);
         auto in_front = [&](ParticleIndex f, ParticleIndex w, const std::array<Real, D>& shift,
                             Real sign) { // sign: +1 for (x_f - x_w), -1 for (x_w - x_f)
             Real side = 0;
@@ -234,7 +247,7 @@ void FlowSolver<D>::build_wall_neighbour_list() {
                 const Real r = grid_.build_positions(d)[f] - wall_grid_.build_positions(d)[w];
                 side += (sign > 0 ? r - shift[d] : r + shift[d]) * walls.normal[d][w];
             }
-            return side > walls.depth[w];
+            return side > walls.depth[w] - margin;
         };
         wall_neighbours_.clear(scene_.fluid.size());
         dummy_neighbours_.build(grid_, wall_grid_, radius,

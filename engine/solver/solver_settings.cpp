@@ -67,6 +67,16 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .choice("density_diffusion", "none", {"none", "molteni", "fourtakas"},
                 "density diffusion in the continuity equation (walls.md section 3)")
         .real("density_diffusion_delta", 0.1, "", "density diffusion coefficient delta", 0.0, 1.0)
+        .choice("wall_slip", "none", {"none", "interface"},
+                "dummy walls: no slip, or the interface law (walls.md section 2)")
+        .real("wall_yield_stress", 20.0, "Pa",
+              "interface law: tau_0i, the wall shear stress below which the material does not "
+              "slip (the default an order of magnitude only: measure it)",
+              0.0, 1e6)
+        .real("wall_slip_coefficient", 1000.0, "Pa s/m",
+              "interface law: eta_i, the slip speed is (|tau_w| - tau_0i) / eta_i (the default "
+              "an order of magnitude only: measure it)",
+              0.0, 1e9)
         .choice("fibre_link_solver", "implicit", {"explicit", "implicit"},
                 "fibre link tension: linearised backward Euler per fibre, or explicit with the "
                 "fibre-link time-step limit")
@@ -148,6 +158,13 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
                                                   {"molteni", DensityDiffusion::molteni},
                                                   {"fourtakas", DensityDiffusion::fourtakas}});
     s.density_diffusion_delta = c.real("density_diffusion_delta");
+    s.wall_slip = c.text("wall_slip") == "interface" ? WallSlip::interface : WallSlip::none;
+    s.wall_yield_stress = c.real("wall_yield_stress");
+    s.wall_slip_coefficient = c.real("wall_slip_coefficient");
+    if (s.wall_slip == WallSlip::interface && s.wall_model != WallModel::dummy) {
+        throw InputError("wall_slip = interface needs wall_model = dummy (the repulsive wall "
+                         "has its own friction, wall_viscosity: model.md section 4)");
+    }
     return s;
 }
 

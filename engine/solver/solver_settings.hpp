@@ -27,6 +27,10 @@ enum class WallModel { repulsive, dummy };
 // Molteni & Colagrossi (2009), or Fourtakas et al. (2019) with its hydrostatic part.
 enum class DensityDiffusion { none, molteni, fourtakas };
 
+// The wall interface law (walls.md section 2, boundary/wall_slip.hpp): no slip, or slip
+// past the interface yield stress tau_0i with the coefficient eta_i; dummy walls only.
+enum class WallSlip { none, interface };
+
 // Defaults a case may change before the keys are declared (the verification cases use
 // water, other rheologies, other coef_c).
 struct SolverDefaults {
@@ -58,7 +62,7 @@ SolverDefaults default_solver_settings(int dimension);
 // mu_B, tau_B, mu0_over_muB, papanastasiou_m, hb_consistency, hb_index, wall_viscosity,
 // wall_velocity_gain, depth_ramp, viscosity_solver, viscous_form, cg_tolerance,
 // cg_max_iterations, cg_max_failures, fibre_link_solver, wall_model, density_diffusion,
-// density_diffusion_delta.
+// density_diffusion_delta, wall_slip, wall_yield_stress, wall_slip_coefficient.
 void add_solver_parameters(ParameterSchema& schema, const SolverDefaults& defaults);
 
 struct SolverSettings {
@@ -86,6 +90,9 @@ struct SolverSettings {
     WallModel wall_model = WallModel::repulsive;
     DensityDiffusion density_diffusion = DensityDiffusion::none;
     Real density_diffusion_delta = 0.1;
+    WallSlip wall_slip = WallSlip::none;
+    Real wall_yield_stress = 0;     // tau_0i, Pa
+    Real wall_slip_coefficient = 0; // eta_i, Pa s/m
     ViscousForm viscous_form = ViscousForm::stress_divergence;
     // Backward Euler for the pair-form viscous term and the wall friction, solved by
     // preconditioned conjugate gradient (solver/viscous_system.hpp, conjugate_gradient.hpp);
@@ -99,7 +106,9 @@ struct SolverSettings {
 };
 
 // Throws InputError if viscosity_solver = implicit with viscous_form = stress_divergence
-// (the implicit operator is the pair form: model.md section 6, "Note for the implicit step").
+// (the implicit operator is the pair form: model.md section 6, "Note for the implicit step"),
+// or wall_slip = interface with wall_model = repulsive (the repulsive wall has its own
+// friction law, model.md section 4).
 // With wall_model = dummy the repulsive wall's keys (wall_viscosity, wall_velocity_gain,
 // depth_ramp) are read but not used.
 SolverSettings read_solver_settings(const Config& config, int dimension);

@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#include "boundary/dummy_sampling.hpp"
 #include "boundary/wall_force.hpp"
 
 namespace ecc {
@@ -26,6 +27,24 @@ bool behind_within_footprint(const BoundaryParticles& walls, ParticleIndex k,
         psi += r[d] * point.normal[d];
     }
     return psi < 0 && tangential_factor<D>(r, psi, point) > 0;
+}
+
+// Whether r = x_a - x_k lies within half of dummy k's spacings from it along each of its
+// tangents: within the patch of face the dummy stands for.
+template <int D>
+bool within_dummy_patch(const BoundaryParticles& walls, ParticleIndex k,
+                        const std::array<Real, D>& r) {
+    for (int j = 0; j < D - 1; ++j) {
+        const auto& tangent = j == 0 ? walls.tangent1 : walls.tangent2;
+        Real xi = 0;
+        for (int d = 0; d < D; ++d) {
+            xi += r[d] * tangent[d][k];
+        }
+        if (!(std::abs(xi) < 0.5 * walls.spacing[spacing_slot(j, xi > 0)][k])) {
+            return false;
+        }
+    }
+    return true;
 }
 
 template <int D>
@@ -55,12 +74,13 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
         return Problem::none;
     }
     // Repulsive walls: the nearest acting boundary particle within the support decides.
-    // Dummy walls: a first-layer dummy whose face the particle is behind, by less than dx.
+    // Dummy walls: a first-layer dummy whose face the particle is behind, by more than the
+    // face margin dx / 2 and by less than dx, and none whose face holds it.
     const Real support2 = wall_grid.support() * wall_grid.support();
-    const Real first_layer2 = 1.21 * limits.spacing * limits.spacing;
-    const Real lateral_reach2 = 0.25 * limits.spacing * limits.spacing;
+    const Real margin = dummy_face_margin(limits.spacing);
+    const Real first_layer2 = 1.5 * limits.spacing * limits.spacing;
     Real nearest = support2;
-    bool behind_nearest = false, behind_a_dummy_face = false;
+    bool behind_nearest = false, behind_a_dummy_face = false, held_by_a_dummy_face = false;
     wall_grid.for_each_neighbour_range(
         wall_grid.cell_containing(position),
         [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
@@ -80,10 +100,12 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
                         for (int d = 0; d < D; ++d) {
                             psi += r[d] * walls.normal[d][k];
                         }
-                        const Real lateral2 = r2 - psi * psi;
-                        behind_a_dummy_face = behind_a_dummy_face || (psi < walls.depth[k] &&
-                                                                      psi > -0.5 * limits.spacing &&
-                                                                      lateral2 < lateral_reach2);
+                        if (within_dummy_patch<D>(walls, k, r)) {
+                            const Real behind = walls.depth[k] - psi;
+                            behind_a_dummy_face =
+                                behind_a_dummy_face || (behind > margin && behind < 2 * margin);
+                            held_by_a_dummy_face = held_by_a_dummy_face || behind <= margin;
+                        }
                     }
                 } else if (r2 < nearest) {
                     nearest = r2;
@@ -91,7 +113,8 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
                 }
             }
         });
-    return behind_nearest || behind_a_dummy_face ? Problem::crossed_wall : Problem::none;
+    const bool past_the_dummies = behind_a_dummy_face && !held_by_a_dummy_face;
+    return behind_nearest || past_the_dummies ? Problem::crossed_wall : Problem::none;
 }
 
 } // namespace

@@ -26,11 +26,17 @@ struct StabilityLimits {
 
 // The first problem found, scanning particles in index order (deterministic), or nothing.
 // Dummy walls (depth > 0): a particle has crossed a wall if it is behind the face of a
-// first-layer dummy (depth < dx), by less than dx (psi = (x - x_w) . n_w between -dx/2 and
-// depth), and within dx/2 of the dummy across its normal (the first layer tiles the face
-// at ~dx: this catches a particle past most of it). Only the first layer, and only across
-// its own patch of face: a thin solid's deeper layers reach through it to the other side,
-// and a face's plane runs on past its edges, where other fluid is.
+// first-layer dummy (depth < dx) by more than the face margin dx / 2, where it no longer
+// sees the wall (boundary/dummy_sampling.hpp), and by less than dx (psi = (x - x_w) . n_w
+// between depth - dx and depth - dx / 2: the fluid on the other face of a sheet one dx
+// thick, the slump cone's, is further), and within half the dummy's spacings of it along
+// its tangents (the first layer tiles the face: this catches a particle past most of it),
+// unless another first-layer dummy whose patch it is in still holds it (it is less than
+// dx / 2 behind that one's face: in the corner where two faces meet, the slump cone's rim
+// and its inner face).
+// Only the first layer, and only across its own patch of face: a thin solid's deeper
+// layers reach through it to the other side, and a face's plane runs on past its edges,
+// where other fluid is.
 // Repulsive walls (depth 0): a particle has crossed a wall if it is behind its nearest acting
 // boundary particle within the grid's support (psi < 0) and within that particle's
 // footprint, |xi| < D_b along each tangent (the spacing to the next boundary particle on

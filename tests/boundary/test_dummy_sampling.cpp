@@ -68,5 +68,46 @@ TEST(DummySampling, LayersLieBehindTheSurface) {
     }
 }
 
+// A segment's dummies stand at the centres of its cells: 10 cells of a 0.1 m segment, 3
+// layers, the rows ending dx / 2 inside its ends, each at its depth behind the face.
+TEST(DummySampling, SegmentRowsEndInsideItsEnds) {
+    const Real dx = 0.01;
+    const auto dummies = dummy_segment({0, 0, 0}, {0.1, 0, 0}, dx, {0, 1, 0}, 3);
+    ASSERT_EQ(dummies.size(), 30u);
+    for (const BoundarySample& s : dummies) {
+        EXPECT_GE(s.position[0], 0.5 * dx - 1e-12);
+        EXPECT_LE(s.position[0], 0.1 - 0.5 * dx + 1e-12);
+        EXPECT_NEAR(-s.position[1], s.depth, 1e-12);
+        EXPECT_NEAR(s.normal[1], 1, 1e-12);
+    }
+}
+
+// A cone frustum's rings lie behind its slant face at their depths, and an annulus's below
+// (fluid under it) lie above it: every dummy at distance `depth` from its face, on the side
+// away from the fluid, and each ring's count keeps the spacing ~dx.
+TEST(DummySampling, FrustumAndAnnulusRingsLieBehindTheirFaces) {
+    const Real dx = 0.01, bottom = 0.1, top = 0.05, height = 0.3;
+    const Real slant = std::hypot(bottom - top, height);
+    for (const BoundarySample& s :
+         dummy_cone_frustum({0, 0, 0}, bottom, top, height, dx, SurfaceFacing::inward, 3)) {
+        const Real r = std::hypot(s.position[0], s.position[1]);
+        // Signed distance outward from the slant line r = bottom + (top - bottom) z / height.
+        const Real outside =
+            (r - bottom - (top - bottom) * s.position[2] / height) * height / slant;
+        EXPECT_NEAR(outside, s.depth, 1e-9);
+        EXPECT_LT(s.position[0] * s.normal[0] + s.position[1] * s.normal[1], 0); // faces the axis
+    }
+    const auto rim = dummy_annulus({0, 0, 0}, bottom, bottom + 1.5 * dx, dx, -1, 3);
+    std::size_t per_layer = 0;
+    for (const BoundarySample& s : rim) {
+        EXPECT_NEAR(s.position[2], s.depth, 1e-12);
+        EXPECT_EQ(s.normal[2], -1);
+        per_layer += s.depth < dx ? 1 : 0;
+    }
+    // Two radial cells at r = 0.10375 and 0.11125 m: 65 + 70 dummies a layer.
+    EXPECT_EQ(per_layer, 135u);
+    EXPECT_EQ(rim.size(), 3 * per_layer);
+}
+
 } // namespace
 } // namespace ecc

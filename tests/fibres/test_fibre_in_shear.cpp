@@ -58,7 +58,7 @@ TEST(FibreInShear, RotatesTowardTheFlowAsJefferysSlenderRod) {
     channel.dx = s.dx;
     channel.top_speed = gdot * height;
     const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, s.gravity, height);
-    FlowScene<2> scene = periodic_channel_2d(channel, eos, s.h);
+    FlowScene<2> scene = periodic_channel<2>(channel, eos, s.h);
     // Simple shear from the start, and the lattice column x = 15.5 mm, rows 12..18, made
     // the fibre (centred at z = 15.5 mm).
     Particles& p = scene.fluid;
