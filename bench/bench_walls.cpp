@@ -3,7 +3,8 @@
 //   WallForceEvaluation/wall: one evaluation of DualSPHysics's 3D dam break (128k water
 //     particles at dp = 8.5 mm, h = 1.732 dp; cases/dambreak_3d_scene.hpp), 2 threads,
 //     wall 0 repulsive, 1 dummy (with the dummies' extrapolation; density diffusion off in
-//     both, so only the wall differs);
+//     both, so only the wall differs), 2 dummy with the interface law (walls.md section 2,
+//     tau_0i = 20 Pa, eta_i = 1000 Pa s/m: the slip fit in the extrapolation);
 //   WallUBoxStep/wall: one predictor-corrector step of the U-box (scene/u_box.hpp at its
 //     default dx = 4 mm, the mortar fill without fibres, the Cross model, the implicit
 //     viscous step, pair form), 2 threads, after 5 warm-up steps from rest.
@@ -22,7 +23,7 @@ namespace {
 using namespace ecc;
 
 WallModel wall_model(const benchmark::State& state) {
-    return state.range(0) == 1 ? WallModel::dummy : WallModel::repulsive;
+    return state.range(0) >= 1 ? WallModel::dummy : WallModel::repulsive;
 }
 
 void counters(benchmark::State& state, const FlowSolver<3>& solver) {
@@ -36,6 +37,9 @@ void BM_WallForceEvaluation(benchmark::State& state) {
     add_solver_parameters(schema, dambreak_3d_defaults());
     SolverSettings s = read_solver_settings(Config("dambreak-3d", schema), 3);
     s.wall_model = wall_model(state);
+    s.wall_slip = state.range(0) == 2 ? WallSlip::interface : WallSlip::none;
+    s.wall_yield_stress = 20;
+    s.wall_slip_coefficient = 1000;
     FlowSolver<3> solver(dambreak_3d_scene(s), s);
     for (auto _ : state) {
         solver.evaluate();
@@ -47,6 +51,7 @@ BENCHMARK(BM_WallForceEvaluation)
     ->ArgName("wall")
     ->Arg(0)
     ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);

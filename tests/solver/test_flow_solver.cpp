@@ -128,36 +128,42 @@ TEST(FlowSolver, SameResultOnOneAndTwoThreads3D) {
 }
 
 // The dummy walls' extrapolation and pair terms, density diffusion and the implicit viscous
-// step with the dummies in its system: the same numbers, bit for bit, on 1 and 2 threads.
+// step with the dummies in its system, without and with the interface law: the same
+// numbers, bit for bit, on 1 and 2 threads.
 TEST(FlowSolver, SameResultOnOneAndTwoThreadsWithDummyWalls) {
-    auto run = [] {
-        SolverSettings s = water(2, 0.005);
-        s.wall_model = WallModel::dummy;
-        s.density_diffusion = DensityDiffusion::fourtakas;
-        s.density_filter_interval = 0;
-        s.viscous_form = ViscousForm::pair;
-        s.implicit_viscosity = true;
-        s.material.plastic_viscosity = 0.5;
-        FlowScene<2> scene;
-        scene.fill_height = 0.1;
-        scene.lower = {-0.05, -0.05};
-        scene.upper = {0.25, 0.2};
-        const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, 9.81, 0.1);
-        add_lattice_fill<2>(scene.fluid, {0, 0}, {0.1, 0.1}, s.dx, 0.1, eos, 9.81);
-        scene.walls.add(dummy_open_box(2, {0, 0, 0}, {0.2, 0.15, 0}, s.dx, 3), 0);
-        scene.parts.push_back({"tank", MotionSchedule::stationary()});
-        scene.body_force = {0, -9.81};
-        FlowSolver<2> solver(std::move(scene), s);
-        for (int k = 0; k < 200; ++k) {
-            solver.step();
-        }
-        std::vector<Real> state = state_of(solver);
-        for (const Real pw : solver.dummy_walls().pressure()) {
-            state.push_back(pw);
-        }
-        return state;
-    };
-    expect_same(run_with_threads(1, run), run_with_threads(2, run));
+    for (const WallSlip slip : {WallSlip::none, WallSlip::interface}) {
+        auto run = [slip] {
+            SolverSettings s = water(2, 0.005);
+            s.wall_slip = slip;
+            s.wall_yield_stress = 1;
+            s.wall_slip_coefficient = 50;
+            s.wall_model = WallModel::dummy;
+            s.density_diffusion = DensityDiffusion::fourtakas;
+            s.density_filter_interval = 0;
+            s.viscous_form = ViscousForm::pair;
+            s.implicit_viscosity = true;
+            s.material.plastic_viscosity = 0.5;
+            FlowScene<2> scene;
+            scene.fill_height = 0.1;
+            scene.lower = {-0.05, -0.05};
+            scene.upper = {0.25, 0.2};
+            const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, 9.81, 0.1);
+            add_lattice_fill<2>(scene.fluid, {0, 0}, {0.1, 0.1}, s.dx, 0.1, eos, 9.81);
+            scene.walls.add(dummy_open_box(2, {0, 0, 0}, {0.2, 0.15, 0}, s.dx, 3), 0);
+            scene.parts.push_back({"tank", MotionSchedule::stationary()});
+            scene.body_force = {0, -9.81};
+            FlowSolver<2> solver(std::move(scene), s);
+            for (int k = 0; k < 200; ++k) {
+                solver.step();
+            }
+            std::vector<Real> state = state_of(solver);
+            for (const Real pw : solver.dummy_walls().pressure()) {
+                state.push_back(pw);
+            }
+            return state;
+        };
+        expect_same(run_with_threads(1, run), run_with_threads(2, run));
+    }
 }
 
 TEST(StabilityCheck, NamesTheFirstBadParticle) {
