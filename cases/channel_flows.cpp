@@ -72,8 +72,8 @@
 #include "io/csv_table.hpp"
 #include "measure/channel_profile.hpp"
 #include "measure/cross_channel_solution.hpp"
+#include "run/flow_run.hpp"
 #include "scene/periodic_channel.hpp"
-#include "solver/flow_run.hpp"
 
 namespace ecc {
 namespace {

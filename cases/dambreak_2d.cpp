@@ -20,8 +20,8 @@
 #include "boundary/dummy_sampling.hpp"
 #include "boundary/wall_sampling.hpp"
 #include "measure/time_history.hpp"
+#include "run/flow_run.hpp"
 #include "scene/lattice_fill.hpp"
-#include "solver/flow_run.hpp"
 
 namespace ecc {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "app/case_registry.hpp"
 #include "cases/dambreak_3d_scene.hpp"
-#include "solver/flow_run.hpp"
+#include "run/flow_run.hpp"
 
 namespace ecc {
 namespace {

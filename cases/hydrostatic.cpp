@@ -13,9 +13,9 @@
 #include "boundary/dummy_sampling.hpp"
 #include "boundary/wall_sampling.hpp"
 #include "measure/hydrostatic_pressure.hpp"
+#include "run/flow_run.hpp"
 #include "scene/lattice_fill.hpp"
 #include "scene/scene_geometry.hpp"
-#include "solver/flow_run.hpp"
 
 namespace ecc {
 namespace {

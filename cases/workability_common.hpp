@@ -9,8 +9,8 @@
 #include "config/config.hpp"
 #include "fibres/fibre_parameters.hpp"
 #include "measure/flow_stop.hpp"
+#include "run/flow_run.hpp"
 #include "scene/scene_assembly.hpp"
-#include "solver/flow_run.hpp"
 #include "solver/solver_settings.hpp"
 
 namespace ecc {

@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "io/plots.hpp"
 #include "io/vtu_reader.hpp"
+#include "measure/specimen_sections.hpp"
 
 namespace ecc {
 
@@ -213,16 +214,6 @@ int run_analyse_command(const AnalyseCommandOptions& opts) {
     analyse_and_report_sections(fibres, plan.inputs,
                                 opts.out_dir.empty() ? opts.run_dir / "analysis" : opts.out_dir);
     return 0;
-}
-
-analysis::SpecimenSections analyse_and_report_sections(std::span<const analysis::FibreChain> fibres,
-                                                       const analysis::SectionsReportInputs& inputs,
-                                                       const std::filesystem::path& out_dir) {
-    analysis::SpecimenSections result =
-        analysis::analyse_sections(fibres, inputs.box, inputs.options);
-    analysis::write_sections_report(out_dir, result, inputs);
-    draw_plots("plot_sections.py", out_dir);
-    return result;
 }
 
 } // namespace ecc

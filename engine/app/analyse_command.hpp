@@ -7,7 +7,6 @@
 // given override them.
 #include <filesystem>
 #include <optional>
-#include <span>
 #include <string_view>
 
 #include "analysis/fibre_chain.hpp"
@@ -29,13 +28,6 @@ struct AnalyseCommandOptions {
 
 // Parses "xmin:xmax,ymin:ymax,zmin:zmax" in metres; throws InputError naming --box.
 analysis::SpecimenBox parse_specimen_box(std::string_view text);
-
-// The analysis of `fibres` in inputs.box and its report with PNG plots, written into
-// out_dir (what the command does after reading the snapshot; the casting cases call it on
-// their final state). Returns the result.
-analysis::SpecimenSections analyse_and_report_sections(std::span<const analysis::FibreChain> fibres,
-                                                       const analysis::SectionsReportInputs& inputs,
-                                                       const std::filesystem::path& out_dir);
 
 // Reads the run's last snapshot, analyses it and writes the report. Throws InputError
 // (naming the option or path) for bad input before anything is written, OutputError when a

@@ -9,7 +9,6 @@
 #include <tbb/global_control.h>
 
 #include "app/case_registry.hpp"
-#include "app/interruption.hpp"
 #include "app/output_directory.hpp"
 #include "app/scene_size.hpp"
 #include "config/config.hpp"
@@ -19,6 +18,7 @@
 #include "io/checkpoint.hpp"
 #include "io/plots.hpp"
 #include "io/run_summary.hpp"
+#include "run/interruption.hpp"
 
 namespace ecc {
 

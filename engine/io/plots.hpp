@@ -14,7 +14,7 @@ namespace ecc {
 bool draw_plots(std::string_view script, const std::filesystem::path& dir);
 
 // Kills the plotting child (its whole process group) if one is running and waits for it.
-// Async-signal-safe: for a signal handler that exits the process (app/interruption.cpp).
+// Async-signal-safe: for a signal handler that exits the process (run/interruption.cpp).
 void stop_plotting();
 
 } // namespace ecc

@@ -1,7 +1,7 @@
 #pragma once
 // The state a per-step measurement accumulates (a flow-stop watch, a first-time crossing,
 // a running maximum, a history), as a flat list of Reals for the run's checkpoint
-// (solver/run_checkpoint.hpp). Each stateful measure has save(), which appends its fields
+// (run/run_checkpoint.hpp). Each stateful measure has save(), which appends its fields
 // in a fixed order, and restore(), which takes them back in that order from a
 // MeasureStateReader; measures chained after one another (FlowMeasurements, add_step_observer)
 // save and restore in the order they were added. Counts are saved as Reals too: they are

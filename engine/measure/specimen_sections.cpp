@@ -3,14 +3,24 @@
 #include <algorithm>
 #include <limits>
 
-#include "app/analyse_command.hpp"
 #include "fibres/fibre_statistics.hpp"
+#include "io/plots.hpp"
 
 namespace ecc {
 
 std::vector<analysis::FibreChain> specimen_fibres(const Particles& p,
                                                   const analysis::SpecimenBox& box) {
     return analysis::chains_inside(fibre_chains(p).chains, box, p.dimension());
+}
+
+analysis::SpecimenSections analyse_and_report_sections(std::span<const analysis::FibreChain> fibres,
+                                                       const analysis::SectionsReportInputs& inputs,
+                                                       const std::filesystem::path& out_dir) {
+    analysis::SpecimenSections result =
+        analysis::analyse_sections(fibres, inputs.box, inputs.options);
+    analysis::write_sections_report(out_dir, result, inputs);
+    draw_plots("plot_sections.py", out_dir);
+    return result;
 }
 
 void analyse_specimen(const Particles& p, const analysis::SectionsReportInputs& inputs,

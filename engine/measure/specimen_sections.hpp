@@ -4,6 +4,7 @@
 // inside the specimen box go through the sections analysis, whose report (with its plots)
 // is written into a directory, and the run's summary gets its headline figures.
 #include <filesystem>
+#include <span>
 #include <vector>
 
 #include "analysis/sections_report.hpp"
@@ -16,6 +17,13 @@ namespace ecc {
 // (x, z) become (x, mid-y of the box, z): the analysis's vertical axis is z.
 std::vector<analysis::FibreChain> specimen_fibres(const Particles& p,
                                                   const analysis::SpecimenBox& box);
+
+// The analysis of `fibres` in inputs.box and its report with PNG plots, written into
+// out_dir (what `ecc_engine analyse` does after reading the snapshot, and
+// analyse_specimen below on a casting's final state). Returns the result.
+analysis::SpecimenSections analyse_and_report_sections(std::span<const analysis::FibreChain> fibres,
+                                                       const analysis::SectionsReportInputs& inputs,
+                                                       const std::filesystem::path& out_dir);
 
 // Analyses the specimen's fibres and writes the report into out_dir. Indices:
 // sections_fibres (the fibres analysed; with none, nothing else is done),

@@ -80,7 +80,7 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .choice("fibre_link_solver", "implicit", {"explicit", "implicit"},
                 "fibre link tension: linearised backward Euler per fibre, or explicit with the "
                 "fibre-link time-step limit")
-        // The run loop's (solver/flow_run.cpp), for every flow case.
+        // The run loop's (run/flow_run.cpp), for every flow case.
         .real("checkpoint_interval_min", 10.0, "min",
               "wall-clock minutes between checkpoints (checkpoint.bin); 0: only at the end", 0.0,
               1e6);

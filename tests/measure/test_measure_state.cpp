@@ -13,7 +13,7 @@
 #include "measure/measure_state.hpp"
 #include "measure/running_maximum.hpp"
 #include "measure/time_history.hpp"
-#include "solver/flow_run.hpp"
+#include "run/flow_run.hpp"
 
 namespace ecc {
 namespace {
@@ -150,7 +150,7 @@ TEST(MeasureState, AnObserverWithoutStateHooksLeavesTheChainUnrestorable) {
     add_observer(m, measure);
     EXPECT_TRUE(m.after_step);
     EXPECT_FALSE(m.save_state);
-    EXPECT_FALSE(m.restore_state); // the restart refuses the case (solver/run_checkpoint.hpp)
+    EXPECT_FALSE(m.restore_state); // the restart refuses the case (run/run_checkpoint.hpp)
 }
 
 } // namespace

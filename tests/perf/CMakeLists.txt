@@ -8,7 +8,7 @@
 # FMA: 4-wide xsimd batches, the same code shape as the 8-wide AVX-512 one). Only the
 # solver's part is compiled: the command line, the I/O, the analysis, the bridging model,
 # the cases' geometry and measurements (scene/, measure/) and the run loop with its output
-# and its checkpoints (solver/flow_run.cpp, run_checkpoint.cpp) are left out (about a fifth of a full build's compile time).
+# and its checkpoints (run/flow_run.cpp, run_checkpoint.cpp) are left out (about a fifth of a full build's compile time).
 # Counts depend on the compiler and the optimisation level, so the check exists only in a
 # Release build without sanitizers.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT ECC_SANITIZE)

@@ -1,4 +1,4 @@
-#include "app/interruption.hpp"
+#include "run/interruption.hpp"
 
 #include <atomic>
 #include <csignal>

@@ -11,7 +11,7 @@
 #include "core/phase_times.hpp"
 #include "io/csv_table.hpp"
 #include "io/pvd_index.hpp"
-#include "solver/flow_run.hpp"
+#include "run/flow_run.hpp"
 
 namespace ecc {
 

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "app/case_registry.hpp"
 #include "measure/measure_state.hpp"
+#include "run/run_context.hpp"
 #include "solver/flow_scene.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/solver_settings.hpp"
@@ -26,7 +26,7 @@ struct FlowMeasurements {
     std::function<void(const FlowSolver<D>&)> after_step;
     std::function<void(const FlowSolver<D>&, RunSummary&)> finish;
     std::function<bool(const FlowSolver<D>&)> stop_when;
-    // The state after_step accumulates, for checkpoints (solver/run_checkpoint.hpp):
+    // The state after_step accumulates, for checkpoints (run/run_checkpoint.hpp):
     // save_state appends it, a restart hands it back to restore_state in the same order
     // (measure/measure_state.hpp). A case with after_step must set both to be restartable.
     std::function<void(std::vector<Real>&)> save_state;
@@ -81,7 +81,7 @@ void add_step_observer(FlowMeasurements<D>& m, std::function<void(const FlowSolv
 // it writes the offending state as snapshots/unstable_step_NNNNNN.vtu, logs the particle,
 // and sets status "stopped: <reason>". Ends early, status "ok", once stop_when says so.
 // Writes checkpoint.bin every checkpoint_interval_min of wall time and at the end; after
-// a SIGINT / SIGTERM (app/interruption.hpp) it ends after the step with a checkpoint and a
+// a SIGINT / SIGTERM (run/interruption.hpp) it ends after the step with a checkpoint and a
 // snapshot, status "interrupted". With context.restart it continues from checkpoint.bin.
 template <int D>
 void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& settings,

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "run/flow_run.hpp"
 #include "scene/lattice_fill.hpp"
-#include "solver/flow_run.hpp"
 
 namespace ecc {
 namespace {

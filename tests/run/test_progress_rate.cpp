@@ -2,7 +2,7 @@
 // restart (where the solver's step count and time carry the earlier legs).
 #include <gtest/gtest.h>
 
-#include "solver/progress_rate.hpp"
+#include "run/progress_rate.hpp"
 
 namespace ecc {
 namespace {

@@ -1,4 +1,4 @@
-#include "solver/run_checkpoint.hpp"
+#include "run/run_checkpoint.hpp"
 
 #include <filesystem>
 #include <string>

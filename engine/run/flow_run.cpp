@@ -1,4 +1,4 @@
-#include "solver/flow_run.hpp"
+#include "run/flow_run.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "app/interruption.hpp"
 #include "fibres/fibre_statistics.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
@@ -14,8 +13,9 @@
 #include "io/particle_snapshot.hpp"
 #include "io/pvd_index.hpp"
 #include "io/run_summary.hpp"
-#include "solver/progress_rate.hpp"
-#include "solver/run_checkpoint.hpp"
+#include "run/interruption.hpp"
+#include "run/progress_rate.hpp"
+#include "run/run_checkpoint.hpp"
 #include "solver/scene_check.hpp"
 
 namespace ecc {
