@@ -73,8 +73,11 @@ ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, R
                           WallForceModel<D>(with_friction)};
 }
 
+// rho^H follows the scene's vertical body force -g_z (a channel driven along x has none:
+// Fourtakas' term is Molteni's there), not the `gravity` key, which also scales c0.
 template <int D>
-DensityDiffusionTerm density_diffusion(const SolverSettings& s, const TaitEquationOfState& eos) {
+DensityDiffusionTerm density_diffusion(const SolverSettings& s, const TaitEquationOfState& eos,
+                                       const std::array<Real, D>& body_force) {
     DensityDiffusionTerm term;
     if (s.density_diffusion == DensityDiffusion::none) {
         return term;
@@ -82,7 +85,7 @@ DensityDiffusionTerm density_diffusion(const SolverSettings& s, const TaitEquati
     term.coefficient = s.density_diffusion_delta * 2 * s.h * eos.c0();
     term.hydrostatic = s.density_diffusion == DensityDiffusion::fourtakas ? 1 : 0;
     term.rho0 = eos.rho0();
-    term.rho0_g_over_b = eos.rho0() * s.gravity / eos.stiffness();
+    term.rho0_g_over_b = eos.rho0() * -body_force[D - 1] / eos.stiffness();
     term.eta2 = 0.01 * s.h * s.h;
     return term;
 }
@@ -141,7 +144,7 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                  settings.neighbour_skin * 2 * settings.h, scene_.periodic),
       wall_reach_(models_.wall.reach(scene_.walls)),
       dummy_mass_(settings.material.density * std::pow(settings.dx, D)),
-      diffusion_(density_diffusion<D>(settings, models_.eos)) {
+      diffusion_(density_diffusion<D>(settings, models_.eos, scene_.body_force)) {
     // The passes for this run's kernel, correction and viscous term, instantiated once.
     std::visit(
         [&](const auto& w) {
