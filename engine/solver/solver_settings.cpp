@@ -64,7 +64,7 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .choice("wall_model", d.wall_model, {"repulsive", "dummy"},
                 "walls: repulsive boundary particles with friction (model.md section 4), or "
                 "dummy particles in layers (walls.md section 1)")
-        .choice("density_diffusion", "none", {"none", "molteni", "fourtakas"},
+        .choice("density_diffusion", d.density_diffusion, {"none", "molteni", "fourtakas"},
                 "density diffusion in the continuity equation (walls.md section 3)")
         .real("density_diffusion_delta", 0.1, "", "density diffusion coefficient delta", 0.0, 1.0)
         .choice("wall_slip", "none", {"none", "interface"},

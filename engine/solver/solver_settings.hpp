@@ -44,14 +44,15 @@ struct SolverDefaults {
     Real mu_b = 17;
     Real tau_b = 165;
     Real coef_c = 10;
-    int density_filter_interval = 30;
+    int density_filter_interval = 0; // walls.md section 3: off with density diffusion
     Real artificial_viscosity = 0.5;
     Real wall_viscosity = 0.2;
     std::string depth_ramp = "sphysics";
     std::string kernel_correction = "shepard";
     std::string viscosity_solver = "explicit";      // or "implicit"
     std::string viscous_form = "stress_divergence"; // or "pair"
-    std::string wall_model = "repulsive";           // or "dummy"
+    std::string wall_model = "dummy";               // or "repulsive" (model.md section 4)
+    std::string density_diffusion = "fourtakas";    // or "molteni", "none"
 };
 
 SolverDefaults default_solver_settings(int dimension);

@@ -88,14 +88,15 @@ TEST_F(SceneValidationTest, ImpossibleScenesAreRefusedNamingTheKey) {
     expect_refused_scene("--case dambreak-2d --set gravity=0", {"gravity = 0", "sound speed"});
     expect_refused_scene("--case slump-mini-2d --set gravity=0", {"gravity = 0"});
     // The interface law (walls.md section 2) needs dummy walls, and its parameters >= 0.
-    expect_refused_scene("--case slump-mini-2d --set wall_slip=interface",
-                         {"wall_slip = interface", "wall_model = dummy"});
-    expect_refused_scene("--case slump-mini-2d --set wall_model=dummy --set wall_slip=interface "
-                         "--set wall_yield_stress=-1",
-                         {"wall_yield_stress"});
+    expect_refused_scene(
+        "--case slump-mini-2d --set wall_model=repulsive --set wall_slip=interface",
+        {"wall_slip = interface", "wall_model = dummy"});
+    expect_refused_scene(
+        "--case slump-mini-2d --set wall_slip=interface --set wall_yield_stress=-1",
+        {"wall_yield_stress"});
     // Free slip under a wall stress above tau_0i: no steady channel flow.
-    expect_refused_scene("--case poiseuille-2d --set wall_model=dummy --set wall_slip=interface "
-                         "--set wall_yield_stress=0 --set wall_slip_coefficient=0",
+    expect_refused_scene("--case poiseuille-2d --set wall_slip=interface --set wall_yield_stress=0 "
+                         "--set wall_slip_coefficient=0",
                          {"wall_slip_coefficient = 0", "no steady state"});
 }
 

@@ -245,9 +245,13 @@ void expect_walls_face_the_fill(const FlowScene<D>& scene, const SolverSettings&
     EXPECT_EQ(wrong_side, 0u) << name << ": particles behind their nearest wall particle";
 }
 
+// The repulsive wall's single layer on the surface (model.md section 4): with dummy walls
+// a particle's nearest dummy may be one of a thin solid's other face, whose layers reach
+// through it (the face filter keeps them apart: boundary/dummy_sampling.hpp).
 TEST(CaseScenes, WallNormalsPointIntoTheFill) {
     for (const auto& [name, figures] : source_figures()) {
-        const Config config = default_config(name);
+        Config config = default_config(name);
+        config.apply_assignment("wall_model=repulsive");
         std::visit(
             [&](const auto& scene) {
                 const int dimension = scene.walls.dimension();
