@@ -201,14 +201,22 @@ private:
             }
             if constexpr (slips) { // the tangential part: the wall profile at the dummy
                 const WallProfile<D> profile = wall_profile<D>(moments, sum, normal, v_wall, slip);
-                const std::array<Real, D> u = profile.at(-walls.depth[k]);
-                Real mirror_n = 0, wall_n = 0;
-                for (int d = 0; d < D; ++d) {
-                    mirror_n += velocity_[d][k] * normal[d];
-                    wall_n += v_wall[d] * normal[d];
-                }
-                for (int d = 0; d < D; ++d) {
-                    velocity_[d][k] = mirror_n * normal[d] + v_wall[d] - wall_n * normal[d] + u[d];
+                const Real depth = walls.depth[k];
+                if (depth <= 4 * profile.mean_height) {
+                    const std::array<Real, D> u = profile.at(-depth);
+                    Real mirror_n = 0, wall_n = 0;
+                    for (int d = 0; d < D; ++d) {
+                        mirror_n += velocity_[d][k] * normal[d];
+                        wall_n += v_wall[d] * normal[d];
+                    }
+                    for (int d = 0; d < D; ++d) {
+                        velocity_[d][k] =
+                            mirror_n * normal[d] + v_wall[d] - wall_n * normal[d] + u[d];
+                    }
+                } else {
+                    for (int d = 0; d < D; ++d) { // the mirror of the slipping wall
+                        velocity_[d][k] += 2 * profile.slip[d];
+                    }
                 }
             }
             pressure_[k] = std::max(Real(0), p / sum);

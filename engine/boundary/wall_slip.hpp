@@ -14,12 +14,14 @@
 //     u_s = max(0, |A| - tau_0i) / (eta_i + K)  along A.
 //
 // The fit is exact for the channel solutions of walls.md section 2 (a parabola), so u_s is
-// the exact slip once the profile is. Where the dummy sees fewer than three heights (the
+// the exact slip once the profile is. Where the dummy's fluid heights hardly spread (the
 // deeper layers) the fit drops beta: u_t = u_s + gamma z. The dummy's own tangential
 // velocity is the fitted profile continued to its depth, v_wall + u_t(-depth): Adami's
 // mirror 2 (v_wall + u_s) - v~_w would be too fast by ~gamma dx at the deeper layers, whose
 // v~_w comes from the first fluid row only (measured: u_s 7 % high at H = 20 dx, 5 % at
-// 40 dx). Its normal velocity stays the mirror's.
+// 40 dx). Its normal velocity stays the mirror's. A dummy deeper than 4 times its fluid's
+// mean height (a deep layer that sees only fluid pressed onto the face) takes the mirror:
+// continuing a slope fitted over a sliver of heights that far would amplify its noise.
 //
 // Choices where walls.md is silent:
 // - u_s is evaluated with the passes, from the fluid's velocities and the last evaluation's
@@ -56,8 +58,11 @@ struct SlipMoments {
         z2v.fill(T(0));
     }
 
-    [[gnu::always_inline]] void add(const T& kernel, const T& z, const std::array<T, D>& v,
+    // z below 0 (a particle within the face margin, behind the face) counts as 0: the fit's
+    // moments then keep c >= 0 (below).
+    [[gnu::always_inline]] void add(const T& kernel, const T& height, const std::array<T, D>& v,
                                     const T& mu) {
+        const T z = xsimd::max(height, T(0));
         const T wz = kernel * z, wz2 = wz * z;
         z1 = z1 + wz;
         z2 = z2 + wz2;
@@ -78,6 +83,7 @@ struct WallProfile {
     std::array<Real, D> slip{};
     std::array<Real, D> slope{};     // gamma
     std::array<Real, D> curvature{}; // beta
+    Real mean_height = 0;            // sum W z / sum W of the fluid it was fitted to
     // u_t at height z above the face (a dummy: z = -depth), relative to the wall.
     std::array<Real, D> at(Real z) const {
         std::array<Real, D> u;
@@ -109,13 +115,15 @@ WallProfile<D> wall_profile(const SlipMoments<D>& m, Real weight, const std::arr
         q2[d] -= q2n * n[d];
     }
     WallProfile<D> out;
+    out.mean_height = s1 / weight;
     if (!(s2 > 0)) {
         return out;
     }
-    // gamma = gamma_0 - c u_s (and beta = beta_0 - b u_s): the quadratic fit where its normal
-    // equations are well posed, else the linear one (beta = 0).
+    // gamma = gamma_0 - c u_s (and beta = beta_0 - b u_s): the quadratic fit where the heights
+    // spread enough for its normal equations (the first layer over two lattice rows:
+    // det = 0.24 s2 s4), else the linear one (beta = 0). c >= 0 for heights >= 0.
     const Real det = s2 * s4 - s3 * s3;
-    const bool quadratic = det > 1e-6 * s2 * s4;
+    const bool quadratic = det > 0.05 * s2 * s4;
     const Real c = quadratic ? (s4 * s1 - s3 * s2) / det : s1 / s2;
     const Real b = quadratic ? (s2 * s2 - s3 * s1) / det : 0;
     std::array<Real, D> gamma0, beta0;

@@ -93,5 +93,17 @@ TEST(WallSlip, ThreeDimensionalChannelSlips) {
     EXPECT_LT(i["profile_error_l2"].get<double>(), 0.03);
 }
 
+// A workability test with the law on every wall (its defaults, tau_0i = 20 Pa, eta_i =
+// 1000 Pa s/m) runs: before the fitted profile was kept for dummies whose fluid spreads
+// over enough heights (boundary/wall_slip.hpp), slump-mini-2d stopped at step 20 with a
+// particle's density at 23 kg/m^3.
+TEST(WallSlip, SlumpRunsWithTheInterfaceLaw) {
+    const test::TempDir dir;
+    const auto summary = test::run_case_summary(
+        dir, "--case slump-mini-2d --set wall_slip=interface --set t_end=0.3");
+    ASSERT_EQ(summary["status"], "ok");
+    EXPECT_GT(summary["indices"]["spread_m"].get<double>(), 0.1); // the cone's base: 10 cm
+}
+
 } // namespace
 } // namespace ecc
