@@ -10,7 +10,7 @@ namespace {
 
 // With dummy walls the cone is a sheet 1.5 dx thick (walls.md section 1: a thin solid wetted
 // on both faces), its inner face, its outer face and its rim each with their own layers:
-// once lifted, the material flows out under the rim and rises against the outer face. The
+// once lifted, the material flows out under the rim and can meet the outer face. The
 // fluid on one face must stay further behind the other face than the face margin and the
 // crossed-wall check's reach (dx / 2 and dx: solver/stability_check.hpp) even when pressed
 // onto its own face, so the sheet is thicker than dx (a steel cone's is 1-2 mm). The sheet's
