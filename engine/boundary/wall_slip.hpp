@@ -5,11 +5,11 @@
 //     |tau_w|  > tau_0i : slip at u_s = (|tau_w| - tau_0i) / eta_i along tau_w
 //
 // Discretised at each dummy w (boundary/dummy_walls.hpp). The dummy fits its fluid
-// neighbours f (weights
-// W_wf) with u_t(z) = u_s + gamma z + beta z^2, z_f the height of f above the dummy's face
-// and u_t the tangential velocity relative to the wall: for a given u_s the least-squares
-// gamma is gamma_0 - c u_s, so the wall stress mu gamma = A - K u_s (A = mu gamma_0,
-// K = mu c, mu the neighbours' Shepard-mean viscosity), and the law solves in closed form:
+// neighbours f (weights W_wf) with u_t(z) = u_s + gamma z + beta z^2, z_f the height of f
+// above the dummy's face and u_t the tangential velocity relative to the wall: for a given
+// u_s the least-squares gamma is gamma_0 - c u_s, so the wall stress mu gamma = A - K u_s
+// (A = mu gamma_0, K = mu c, mu the neighbours' Shepard-mean viscosity), and the law solves
+// in closed form:
 //
 //     u_s = max(0, |A| - tau_0i) / (eta_i + K)  along A.
 //
