@@ -30,6 +30,12 @@ std::string_view to_string(TimeStepCriterion criterion) {
         return "viscous";
     case TimeStepCriterion::fibre_link:
         return "fibre_link";
+    case TimeStepCriterion::velocity:
+        return "velocity";
+    case TimeStepCriterion::dt_max:
+        return "dt_max";
+    case TimeStepCriterion::moving_part:
+        return "moving_part";
     }
     return "unknown";
 }
@@ -39,13 +45,23 @@ TimeStep compute_time_step(const TimeStepParameters& p, const TimeStepMaxima& ma
     TimeStep best{unlimited, TimeStepCriterion::acceleration};
 
     if (maxima.acceleration() != 0) {
-        consider(best, p.cfl * std::sqrt(h / maxima.acceleration()),
-                 TimeStepCriterion::acceleration);
+        const Real cfl = p.incompressible ? p.incompressible->acceleration_cfl : p.cfl;
+        consider(best, cfl * std::sqrt(h / maxima.acceleration()), TimeStepCriterion::acceleration);
     }
     // pair_rate() >= 0 (TimeStepMaxima), so the denominator is 0 only with no sound speed
     // and no separating pair.
     const Real signal_speed = maxima.sound_speed() + h * maxima.pair_rate();
-    if (signal_speed != 0) {
+    if (p.incompressible) {
+        const auto& rule = *p.incompressible;
+        if (maxima.speed() != 0) {
+            consider(best, rule.velocity_cfl * h / maxima.speed(), TimeStepCriterion::velocity);
+        }
+        consider(best, rule.dt_max, TimeStepCriterion::dt_max);
+        if (rule.part_speed > 0) {
+            consider(best, 0.1 * p.particle_spacing / rule.part_speed,
+                     TimeStepCriterion::moving_part);
+        }
+    } else if (signal_speed != 0) {
         consider(best, p.cfl * h / signal_speed, TimeStepCriterion::acoustic);
     }
     if (p.viscous_limit && maxima.viscosity() != 0) {

@@ -5,6 +5,17 @@
 //     dt = min(dt, alpha_2 rho dx^2 / max(mu_eff))        (viscous limit, switchable off)
 //     dt = min(dt, 0.2 sqrt(m r0_f / EA))                  (fibre-link limit, with fibres)
 //
+// With the implicit incompressible pressure (incompressible.md, step 5) the acoustic limit
+// gives way to
+//
+//     dt = min(C_a sqrt(h / max|a|), C_v h / max|v|, dt_max, 0.1 dx / max|v_part|)
+//
+// (C_v = velocity_cfl), the last for the moving parts (a lifted cone moves a tenth of a
+// spacing a step). C_a = 0.03 replaces C_cfl, a measured bound (perf/incompressible): a
+// settled column (hydrostatic-2d, implicit viscosity) ran at 0.11 sqrt(h / g) and went
+// unstable at 0.15 at dx = 4 mm, went unstable at 0.1 at dx = 2 mm, and its 3D tank settled
+// within 1 % at 0.03 (at 0.05, 8 % off).
+//
 // Two parts: TimeStepMaxima, which the passes of one force evaluation fill (each particle,
 // or each thread's block, observes its values; blocks are merged), and compute_time_step,
 // a pure function that turns the maxima into dt and names the criterion that limited it.
@@ -17,7 +28,15 @@
 
 namespace ecc {
 
-enum class TimeStepCriterion { acceleration, acoustic, viscous, fibre_link };
+enum class TimeStepCriterion {
+    acceleration,
+    acoustic,
+    viscous,
+    fibre_link,
+    velocity,
+    dt_max,
+    moving_part
+};
 
 std::string_view to_string(TimeStepCriterion criterion);
 
@@ -38,18 +57,22 @@ public:
     void observe_pair_rate(Real rate) { keep_max(pair_rate_, rate); }
     // mu_eff of a particle.
     void observe_viscosity(Real mu_eff) { keep_max(viscosity_, mu_eff); }
+    // |v| of a particle.
+    void observe_speed(Real speed) { keep_max(speed_, speed); }
 
     void merge(const TimeStepMaxima& other) {
         keep_max(acceleration_, other.acceleration_);
         keep_max(sound_speed_, other.sound_speed_);
         keep_max(pair_rate_, other.pair_rate_);
         keep_max(viscosity_, other.viscosity_);
+        keep_max(speed_, other.speed_);
     }
 
     Real acceleration() const { return acceleration_; }
     Real sound_speed() const { return sound_speed_; }
     Real pair_rate() const { return pair_rate_; }
     Real viscosity() const { return viscosity_; }
+    Real speed() const { return speed_; }
 
 private:
     static void keep_max(Real& current, Real value) {
@@ -62,6 +85,7 @@ private:
     Real sound_speed_ = 0;
     Real pair_rate_ = 0;
     Real viscosity_ = 0;
+    Real speed_ = 0;
 };
 
 // 0.2 sqrt(m r0_f / EA): the period of one link's axial oscillation, m the fibre particle
@@ -85,6 +109,15 @@ struct TimeStepParameters {
     bool viscous_limit = true;
     // Absent when the case has no fibres.
     std::optional<FibreLinkTimeStep> fibre_link = std::nullopt;
+    // The implicit incompressible pressure's rule instead of the acoustic limit: C_v, dt_max
+    // [s] and the fastest moving part's speed [m/s] (0: none moves).
+    struct Incompressible {
+        Real acceleration_cfl = 0.03;
+        Real velocity_cfl = 0.4;
+        Real dt_max = 0.005;
+        Real part_speed = 0;
+    };
+    std::optional<Incompressible> incompressible = std::nullopt;
 };
 
 struct TimeStep {
