@@ -11,36 +11,13 @@
 #include "measure/hydrostatic_pressure.hpp"
 #include "scene/lattice_fill.hpp"
 #include "solver/flow_solver.hpp"
+#include "solver/dummy_tank.hpp"
 #include "solver/solver_test_support.hpp"
 
 namespace ecc {
 namespace {
 
 using test::water;
-
-// A water column of `rows` rows in a tank of width `width` with dummy walls; the lattice
-// fills the tank's cells from the walls (fluid and dummies tile space).
-template <int D>
-FlowScene<D> dummy_tank(const SolverSettings& s, Real width, int rows) {
-    const Real dx = s.dx, surface = rows * dx;
-    FlowScene<D> scene;
-    scene.fill_height = surface;
-    const auto eos = TaitEquationOfState::from_fill_height(1000, s.coef_c, 9.81, surface);
-    std::array<Real, D> lower{}, upper;
-    upper.fill(width);
-    upper[D - 1] = surface;
-    add_lattice_fill<D>(scene.fluid, lower, upper, dx, surface, eos, 9.81);
-    Vec3 box_upper{width, width, width};
-    box_upper[D - 1] = 1.5 * surface;
-    scene.walls.add(dummy_open_box(D, {0, 0, 0}, box_upper, dx, dummy_layer_count(s.h, dx)), 0);
-    scene.parts.push_back({"tank", MotionSchedule::stationary()});
-    scene.lower.fill(-0.05);
-    scene.upper.fill(width + 0.05);
-    scene.upper[D - 1] = 2 * surface;
-    scene.body_force.fill(0);
-    scene.body_force[D - 1] = -9.81;
-    return scene;
-}
 
 SolverSettings dummy_water(int dimension, Real dx) {
     SolverSettings s = water(dimension, dx);
@@ -102,7 +79,7 @@ void expect_hydrostatic(const FlowSolver<D>& solver) {
 TEST(DummyWalls, HydrostaticColumn2D) {
     const SolverSettings s = dummy_water(2, 0.0025);
     const Real width = 0.05;
-    FlowSolver<2> solver(dummy_tank<2>(s, width, 40), s);
+    FlowSolver<2> solver(test::dummy_tank<2>(s, width, 40), s);
     while (solver.time() < 1.0) {
         solver.step();
         ASSERT_FALSE(solver.check_stability()) << "step " << solver.steps();
@@ -118,7 +95,7 @@ TEST(DummyWalls, HydrostaticColumn3D) {
     SolverSettings s = dummy_water(3, 0.005);
     s.kernel = KernelType::wendland_c2;
     const Real width = 0.04;
-    FlowSolver<3> solver(dummy_tank<3>(s, width, 16), s);
+    FlowSolver<3> solver(test::dummy_tank<3>(s, width, 16), s);
     while (solver.time() < 1.5) {
         solver.step();
         ASSERT_FALSE(solver.check_stability()) << "step " << solver.steps();
@@ -135,7 +112,7 @@ TEST(DummyWalls, HydrostaticColumn3D) {
 TEST(DummyWalls, FloorDummiesCarryTheHydrostaticPressureBelowTheFluid) {
     SolverSettings s = dummy_water(2, 0.0025);
     const Real width = 0.05, height = 40 * s.dx;
-    FlowSolver<2> solver(dummy_tank<2>(s, width, 40), s);
+    FlowSolver<2> solver(test::dummy_tank<2>(s, width, 40), s);
     solver.evaluate();
     const BoundaryParticles& walls = solver.scene().walls;
     const AlignedVector<Real>& p = solver.dummy_walls().pressure();
@@ -163,7 +140,7 @@ TEST(DensityDiffusion, ConservesAndShrinksAPerturbation) {
         SolverSettings s = dummy_water(2, 0.0025);
         s.density_diffusion = diffusion;
         s.correction = KernelCorrection::none;
-        FlowScene<2> scene = dummy_tank<2>(s, 0.05, 20);
+        FlowScene<2> scene = test::dummy_tank<2>(s, 0.05, 20);
         scene.body_force = {0, 0};
         for (std::size_t a = 0; a < scene.fluid.size(); ++a) { // uniform, then a bump
             scene.fluid.rho[a] = 1000 * (1 + 0.01 * std::sin(60.0 * scene.fluid.x[0][a]) *
@@ -205,7 +182,7 @@ TEST(DensityDiffusion, FourtakasLeavesTheHydrostaticColumnAlone) {
     auto diffusion_rate = [](DensityDiffusion diffusion) {
         SolverSettings s = dummy_water(2, 0.0025);
         s.density_diffusion = diffusion;
-        FlowSolver<2> solver(dummy_tank<2>(s, 0.05, 40), s);
+        FlowSolver<2> solver(test::dummy_tank<2>(s, 0.05, 40), s);
         solver.evaluate();
         const Particles& p = solver.fluid();
         std::vector<std::pair<Real, Real>> rate; // (position key, d rho/dt)
