@@ -31,8 +31,16 @@ set(ecc_slow_under_sanitizers_cases
     WorkabilityCases/CaseRunTest.RunsEndToEnd/slab_2d)
 # The case-check fuzz: 126 scene builds by the engine, 13 s in Release (30 s beside other tests); it exercises the
 # validation stage that the scene tests of tests/app (SceneValidationTest) cover too.
+# The implicit pressure's restart: two hydrostatic-2d runs of 625 steps, 5 s in Release; the
+# restart tests beside it cover the checkpoint path.
 set(ecc_slow_under_sanitizers_app
-    CaseCheckFuzz.EveryCaseBuildsOrRefusesInOneLineWritingNothing)
+    CaseCheckFuzz.EveryCaseBuildsOrRefusesInOneLineWritingNothing
+    RestartCaseTest.ImplicitPressureColumnRestartsBitForBitTwoThreads)
+# The implicit pressure's settled columns: 1.4 and 5.5 s in Release (thousands of steps);
+# its thread-identity test runs the same code at sixty steps.
+set(ecc_slow_under_sanitizers_implicit
+    ImplicitPressure.HydrostaticColumn2D
+    ImplicitPressure.HydrostaticColumn3D)
 
 # gtest_discover_tests takes one value per property (a list of labels would be split into
 # separate arguments), so the labels are set by a second ctest script, read after the one

@@ -1,7 +1,8 @@
 #pragma once
 // Wall time per phase of a run (neighbour search, the two passes, link forces, the
-// implicit viscous solve, integration, output), accumulated by RAII scopes. A scope costs two
-// steady_clock reads (tens of nanoseconds), negligible beside any phase it times.
+// implicit viscous solve, the implicit pressure solve, integration, output), accumulated by RAII
+// scopes. A scope costs two steady_clock reads (tens of nanoseconds), negligible beside any phase
+// it times.
 #include <array>
 #include <chrono>
 #include <string_view>
@@ -14,15 +15,16 @@ enum class Phase {
     force_pass,
     link_forces,
     viscous_solve,
+    pressure_solve,
     integration,
     output
 };
-inline constexpr std::size_t phase_count = 7;
+inline constexpr std::size_t phase_count = 8;
 
 constexpr std::string_view to_string(Phase p) {
     constexpr std::array<std::string_view, phase_count> names = {
-        "neighbour_search", "gradient_pass", "force_pass", "link_forces",
-        "viscous_solve",    "integration",   "output"};
+        "neighbour_search", "gradient_pass",  "force_pass",  "link_forces",
+        "viscous_solve",    "pressure_solve", "integration", "output"};
     return names[static_cast<std::size_t>(p)];
 }
 

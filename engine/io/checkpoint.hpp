@@ -27,7 +27,8 @@
 
 namespace ecc {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2; // 2: boundary depth
+inline constexpr std::uint32_t checkpoint_format_version =
+    3; // 2: boundary depth; 3: pressure solves
 inline constexpr std::string_view checkpoint_file_name = "checkpoint.bin";
 
 // CRC-32 (zlib) of a text: the case hash of a resolved configuration.

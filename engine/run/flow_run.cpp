@@ -236,6 +236,18 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
         summary.indices["cg_relative_residual_max"] = solves.max_relative_residual;
         summary.indices["cg_failures"] = static_cast<double>(solves.failures);
     }
+    if (settings.pressure_solver == PressureSolver::implicit) {
+        const PressureSolveStatistics& solves = solver.pressure_solve_statistics();
+        summary.indices["pressure_iterations_mean"] =
+            solver.steps() == 0
+                ? 0.0
+                : static_cast<double>(solves.iterations) / static_cast<double>(solver.steps());
+        summary.indices["pressure_iterations_max"] = solves.max_iterations;
+        summary.indices["pressure_density_error_max"] = solves.max_mean_error;
+        summary.indices["pressure_failures"] = static_cast<double>(solves.failures);
+    }
+    summary.indices["dt_mean_s"] =
+        solver.steps() == 0 ? 0.0 : solver.time() / static_cast<double>(solver.steps());
     if (with_fibres) { // each fibre's shape at the end, and the means
         const FibreShapeReport report = fibre_shape_report(solver.fluid());
         fibre_shape_table(report).write(context.out_dir / "fibres.csv");

@@ -63,14 +63,18 @@ ForceModels<D> make_models(const FlowScene<D>& scene, const SolverSettings& s, R
     if (s.implicit_viscosity) { // the implicit step takes the friction (viscous_system.hpp)
         wall.wall_viscosity = 0;
     }
-    return ForceModels<D>{eos,
-                          MonaghanArtificialViscosity(s.h, s.artificial_viscosity),
-                          TensileCorrection(w_at_dx),
-                          s.tensile_correction ? Real(1) : Real(0),
-                          s.xsph_epsilon,
-                          WallForceModel<D>(wall),
-                          scene.body_force,
-                          WallForceModel<D>(with_friction)};
+    // The implicit pressure evaluates every force but pressure: no artificial viscosity (its
+    // c0 is the acoustic limit's), no tensile correction (a pressure term).
+    const bool weakly_compressible = s.pressure_solver == PressureSolver::weakly_compressible;
+    return ForceModels<D>{
+        eos,
+        MonaghanArtificialViscosity(s.h, weakly_compressible ? s.artificial_viscosity : Real(0)),
+        TensileCorrection(w_at_dx),
+        s.tensile_correction && weakly_compressible ? Real(1) : Real(0),
+        s.xsph_epsilon,
+        WallForceModel<D>(wall),
+        scene.body_force,
+        WallForceModel<D>(with_friction)};
 }
 
 // rho^H follows the scene's vertical body force -g_z (a channel driven along x has none:
@@ -79,7 +83,9 @@ template <int D>
 DensityDiffusionTerm density_diffusion(const SolverSettings& s, const TaitEquationOfState& eos,
                                        const std::array<Real, D>& body_force) {
     DensityDiffusionTerm term;
-    if (s.density_diffusion == DensityDiffusion::none) {
+    // The implicit pressure's density is its solve's (solver/incompressible_pressure.hpp).
+    if (s.density_diffusion == DensityDiffusion::none ||
+        s.pressure_solver == PressureSolver::implicit) {
         return term;
     }
     term.coefficient = s.density_diffusion_delta * 2 * s.h * eos.c0();
@@ -93,6 +99,50 @@ DensityDiffusionTerm density_diffusion(const SolverSettings& s, const TaitEquati
 template <int D>
 Real kernel_at(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& k, Real r) {
     return std::visit([r](const auto& w) { return w.value(r); }, k);
+}
+
+// The sums over the square (cubic) lattice the cases fill that the implicit pressure needs
+// (PressureSolveSettings: S_0 and the compact Laplacian's), i over Z^D, r_i = |i| dx.
+template <int D>
+std::array<Real, 3>
+lattice_sums(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& kernel, Real dx) {
+    return std::visit(
+        [dx](const auto& w) {
+            const Real support = w.support_radius();
+            const Real eta2 = 0.0025 * support * support;
+            const int reach = static_cast<int>(std::ceil(support / dx));
+            Real kernel_sum = 0, laplacian_sum = 0, above = 0, above_moment = 0;
+            std::array<int, D> i;
+            i.fill(-reach);
+            while (true) {
+                Real r2 = 0;
+                for (int d = 0; d < D; ++d) {
+                    r2 += Real(i[d] * i[d]) * dx * dx;
+                }
+                const Real r = std::sqrt(r2);
+                kernel_sum += w.value(r);
+                if (r2 > 0) {
+                    const Real c = -2 * w.gradient_factor(r) * r2 / (r2 + eta2);
+                    laplacian_sum += c;
+                    if (i[D - 1] > 0) { // the layers above a top-layer particle
+                        above += c;
+                        above_moment += c * i[D - 1] * dx;
+                    }
+                }
+                int d = 0;
+                while (d < D && ++i[d] > reach) {
+                    i[d] = -reach;
+                    ++d;
+                }
+                if (d == D) {
+                    break;
+                }
+            }
+            const Real volume = std::pow(dx, D);
+            return std::array<Real, 3>{kernel_sum * volume, laplacian_sum * volume,
+                                       above_moment / above - dx / 2};
+        },
+        kernel);
 }
 
 // Moves positions on periodic axes into [lower, upper), and `companion` (the step's start
@@ -144,7 +194,8 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                  settings.neighbour_skin * 2 * settings.h, scene_.periodic),
       wall_reach_(models_.wall.reach(scene_.walls)),
       dummy_mass_(settings.material.density * std::pow(settings.dx, D)),
-      diffusion_(density_diffusion<D>(settings, models_.eos, scene_.body_force)) {
+      diffusion_(density_diffusion<D>(settings, models_.eos, scene_.body_force)),
+      lattice_sums_(lattice_sums<D>(kernel_, settings.dx)) {
     // The passes for this run's kernel, correction and viscous term, instantiated once.
     std::visit(
         [&](const auto& w) {
@@ -159,10 +210,16 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
                         if (settings_.wall_model == WallModel::dummy) {
                             const typename DummyWalls<D>::Fluid fluid{packed_, scene_.fluid.p,
                                                                       fields_.mu_eff};
+                            // The implicit pressure evaluates at p = 0: the dummies' pressure
+                            // too (incompressible_pressure.hpp gives the pressure's terms).
+                            const std::array<Real, D> hydrostatic =
+                                settings_.pressure_solver == PressureSolver::implicit
+                                    ? std::array<Real, D>{}
+                                    : scene_.body_force;
                             auto extrapolate = [&](const auto& slip) {
                                 dummy_walls_.extrapolate(scene_.walls, dummy_sources_, fluid, w,
-                                                         models_.eos, scene_.body_force,
-                                                         dummy_mass_, slip);
+                                                         models_.eos, hydrostatic, dummy_mass_,
+                                                         slip);
                             };
                             if (settings_.wall_slip == WallSlip::interface) {
                                 extrapolate(InterfaceSlip{settings_.wall_yield_stress,
@@ -213,6 +270,16 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
     }
     move_walls_to_time(0);
     update_pressure();
+    if (settings_.pressure_solver == PressureSolver::implicit) {
+        // The Tait pressure of the case's initial density is the first solve's warm start;
+        // the incompressible density is rho0, and a particle's mass rho0 times its volume
+        // m / rho (the cases fill at the weakly compressible column's density).
+        Particles& p = scene_.fluid;
+        for (std::size_t a = 0; a < p.size(); ++a) {
+            p.mass[a] *= settings_.material.density / p.rho[a];
+            p.rho[a] = settings_.material.density;
+        }
+    }
     wrap_into_period<D>(scene_.fluid.x, nullptr, scene_.lower, scene_.upper, scene_.periodic);
     grid_.build(scene_.fluid);
     wall_grid_.build(scene_.walls);
@@ -321,11 +388,13 @@ TimeStep FlowSolver<D>::evaluation_time_step() const {
         tbb::blocked_range<std::size_t>(0, p.size(), 4096), TimeStepMaxima{},
         [&](const tbb::blocked_range<std::size_t>& r, TimeStepMaxima m) {
             for (std::size_t a = r.begin(); a != r.end(); ++a) {
-                Real a2 = 0;
+                Real a2 = 0, v2 = 0;
                 for (int d = 0; d < D; ++d) {
                     a2 += (*f.dv[d])[a] * (*f.dv[d])[a];
+                    v2 += p.v[d][a] * p.v[d][a];
                 }
                 m.observe_acceleration(std::sqrt(a2));
+                m.observe_speed(std::sqrt(v2));
                 m.observe_sound_speed(models_.eos.sound_speed(p.rho[a]));
                 m.observe_pair_rate(pair_rate_[a]);
                 m.observe_viscosity(f.mu_eff[a]);
@@ -342,6 +411,17 @@ TimeStep FlowSolver<D>::evaluation_time_step() const {
     parameters.viscous_limit = !settings_.implicit_viscosity;
     if (!settings_.implicit_fibre_links) {
         parameters.fibre_link = link_time_step_;
+    }
+    if (settings_.pressure_solver == PressureSolver::implicit) {
+        TimeStepParameters::Incompressible rule;
+        rule.velocity_cfl = settings_.velocity_cfl;
+        rule.dt_max = settings_.dt_max;
+        for (const BoundaryPart& part : scene_.parts) {
+            if (part.motion.active(time_)) {
+                rule.part_speed = std::max(rule.part_speed, norm(part.motion.velocity(time_)));
+            }
+        }
+        parameters.incompressible = rule;
     }
     return compute_time_step(parameters, maxima);
 }
@@ -436,6 +516,15 @@ void FlowSolver<D>::solve_viscous_step(Real interval, const char* stage) {
 // extrapolated with the last step's change, the corrector from 2 v* - v^n.
 template <int D>
 void FlowSolver<D>::step() {
+    if (settings_.pressure_solver == PressureSolver::implicit) {
+        step_incompressible();
+    } else {
+        step_weakly_compressible();
+    }
+}
+
+template <int D>
+void FlowSolver<D>::step_weakly_compressible() {
     Particles& p = scene_.fluid;
     FluidFields<D>& f = fields_;
     const bool implicit = settings_.implicit_viscosity;
@@ -527,6 +616,89 @@ void FlowSolver<D>::step() {
     limited_by_ = next.limited_by;
 }
 
+// The implicit incompressible step (incompressible.md, "The scheme"), first order
+// (symplectic Euler, as IISPH and DFSPH step):
+//
+//   1. the rates at t^n with p = 0: every force but pressure, mu_eff, the viscous operator;
+//   2. dt from v^n and those rates (evaluation_time_step, its incompressible rule);
+//   3. v* = v^n + dt (S_e + L v*) by the implicit viscous step (backward Euler), then the
+//      fibre links' implicit step, as the predictor-corrector's velocity updates do;
+//   4. the pressure that makes the state at t^n + dt incompressible, and v^(n+1) = v* +
+//      dt a_p, rho^(n+1) (solver/incompressible_pressure.hpp), warm-started from p^n;
+//   5. x^(n+1) = x^n + dt v^(n+1) (no XSPH).
+template <int D>
+void FlowSolver<D>::step_incompressible() {
+    Particles& p = scene_.fluid;
+    FluidFields<D>& f = fields_;
+    viscous_stats_.step_iterations = 0;
+    viscous_stats_.step_relative_residual = 0;
+    {
+        ScopedPhase timed(phase_times_, Phase::integration);
+        parallel_over(p.size(), [&](std::size_t a) {
+            f.rho_start[a] = p.p[a]; // the warm start, while the rates see p = 0
+            p.p[a] = 0;
+        });
+    }
+    evaluate();
+    {
+        ScopedPhase timed(phase_times_, Phase::integration);
+        const TimeStep next = evaluation_time_step();
+        dt_ = next.dt;
+        limited_by_ = next.limited_by;
+        parallel_over(p.size(), [&](std::size_t a) {
+            for (int d = 0; d < D; ++d) {
+                (*f.v_start[d])[a] = p.v[d][a];
+                (*f.x_start[d])[a] = p.x[d][a];
+            }
+        });
+    }
+    const Real dt = dt_;
+    update_velocities(dt, "implicit step");
+    {
+        ScopedPhase timed(phase_times_, Phase::pressure_solve);
+        parallel_over(p.size(), [&](std::size_t a) { p.p[a] = f.rho_start[a]; });
+        PressureSolveSettings solve;
+        solve.rho0 = settings_.material.density;
+        solve.tolerance = settings_.pressure_tolerance;
+        solve.max_iterations = settings_.pressure_max_iterations;
+        solve.kernel_sum = lattice_sums_[0];
+        solve.laplacian_sum = lattice_sums_[1];
+        solve.surface_offset = lattice_sums_[2];
+        solve.spacing = settings_.dx;
+        const PressureWalls<D> walls{dummy_neighbours_, scene_.walls, dummy_mass_};
+        const PressureSolveResult result = std::visit(
+            [&](const auto& w) {
+                return incompressible_pressure_.solve(p, neighbours_, walls, w, scene_.body_force,
+                                                      dt, solve);
+            },
+            kernel_);
+        PressureSolveStatistics& s = pressure_stats_;
+        ++s.solves;
+        s.iterations += static_cast<std::uint64_t>(result.iterations);
+        s.max_iterations = std::max(s.max_iterations, result.iterations);
+        s.max_mean_error = std::max(s.max_mean_error, result.density_error);
+        s.step_iterations = result.iterations;
+        if (!result.converged) {
+            ++s.failures;
+            spdlog::warn("step {}, t = {:.6g} s: the implicit pressure solve did not converge in "
+                         "{} iterations: density error {:.3g} (tolerance {:.3g}); failure {} "
+                         "of pressure_max_failures = {}",
+                         steps_ + 1, time_, result.iterations, result.density_error,
+                         settings_.pressure_tolerance, s.failures, settings_.pressure_max_failures);
+        }
+    }
+    ScopedPhase timed(phase_times_, Phase::integration);
+    parallel_over(p.size(), [&](std::size_t a) {
+        for (int d = 0; d < D; ++d) {
+            p.x[d][a] = (*f.x_start[d])[a] + dt * p.v[d][a];
+        }
+    });
+    time_ += dt;
+    ++steps_;
+    previous_dt_ = dt;
+    move_walls_to_time(time_);
+}
+
 template <int D>
 std::optional<Instability> FlowSolver<D>::check_stability() const {
     StabilityLimits limits;
@@ -535,6 +707,16 @@ std::optional<Instability> FlowSolver<D>::check_stability() const {
     if (auto problem = ecc::check_stability<D>(scene_.fluid, limits, scene_.lower, scene_.upper,
                                                scene_.walls, wall_grid_)) {
         return problem;
+    }
+    if (settings_.pressure_solver == PressureSolver::implicit &&
+        pressure_stats_.failures >= static_cast<std::uint64_t>(settings_.pressure_max_failures)) {
+        return Instability{"implicit pressure solve failed",
+                           fmt::format("{} solves did not reach pressure_tolerance = {:.3g} in "
+                                       "pressure_max_iterations = {} (pressure_max_failures = {})",
+                                       pressure_stats_.failures, settings_.pressure_tolerance,
+                                       settings_.pressure_max_iterations,
+                                       settings_.pressure_max_failures),
+                           0};
     }
     if (settings_.implicit_viscosity &&
         viscous_stats_.failures >= static_cast<std::uint64_t>(settings_.cg_max_failures)) {

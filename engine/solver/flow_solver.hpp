@@ -26,6 +26,7 @@
 #include "solver/fluid_fields.hpp"
 #include "solver/force_pass.hpp"
 #include "solver/force_terms.hpp"
+#include "solver/incompressible_pressure.hpp"
 #include "solver/solver_settings.hpp"
 #include "solver/stability_check.hpp"
 #include "solver/viscous_system.hpp"
@@ -47,6 +48,16 @@ struct ViscousSolveStatistics {
     Real step_relative_residual = 0; // the last step: the larger of its two final residuals
 };
 
+// The implicit pressure solves of a run so far (one a step).
+struct PressureSolveStatistics {
+    std::uint64_t solves = 0;
+    std::uint64_t iterations = 0;
+    std::uint64_t failures = 0; // solves that did not reach pressure_tolerance in the cap
+    int max_iterations = 0;
+    Real max_mean_error = 0; // the largest mean relative density error a solve ended with
+    int step_iterations = 0; // the last step's
+};
+
 class CheckpointWriter;
 class CheckpointReader;
 
@@ -57,7 +68,8 @@ public:
     FlowSolver(const FlowSolver&) = delete; // the fields refer into the scene
     FlowSolver& operator=(const FlowSolver&) = delete;
 
-    // One predictor-corrector step of the current dt (model.md section 6).
+    // One step: the predictor-corrector of model.md section 6 with the weakly compressible
+    // pressure, the implicit incompressible step of incompressible.md with the implicit one.
     void step();
     // Evaluates the rates at the current state without stepping (pass 1 and pass 2): the
     // verification tests inspect what the passes compute.
@@ -72,6 +84,8 @@ public:
     const PhaseTimes& phase_times() const { return phase_times_; }
     // The implicit viscous solves so far (all zero with the explicit viscous term).
     const ViscousSolveStatistics& viscous_solve_statistics() const { return viscous_stats_; }
+    // The implicit pressure solves so far (all zero with the weakly compressible pressure).
+    const PressureSolveStatistics& pressure_solve_statistics() const { return pressure_stats_; }
 
     const FlowScene<D>& scene() const { return scene_; }
     const Particles& fluid() const { return scene_.fluid; }
@@ -95,7 +109,8 @@ public:
     const PackedForceTerms<D>& force_terms() const { return force_terms_; }
 
     // The first problem in the current state, if any (stability_check.hpp); with the
-    // implicit viscous step also cg_max_failures solves that did not converge.
+    // implicit viscous step also cg_max_failures solves that did not converge, with the
+    // implicit pressure pressure_max_failures.
     std::optional<Instability> check_stability() const;
 
     // The complete state into a checkpoint and back (flow_solver_checkpoint.cpp): every
@@ -113,6 +128,8 @@ private:
     void move_walls_to_time(Real t);
     TimeStep evaluation_time_step() const;
     void update_pressure();
+    void step_weakly_compressible();
+    void step_incompressible();
     // v = v_start + interval * rates, with the implicit viscous step if chosen, then the
     // fibre links' implicit step if chosen (flow_solver.cpp, step()).
     void update_velocities(Real interval, const char* stage);
@@ -149,6 +166,10 @@ private:
     ConjugateGradient<D> conjugate_gradient_;
     std::array<AlignedVector<Real>, D> viscous_rhs_;
     ViscousSolveStatistics viscous_stats_;
+    // The lattice's kernel and Laplacian sums and surface offset (PressureSolveSettings).
+    std::array<Real, 3> lattice_sums_;
+    IncompressiblePressure<D> incompressible_pressure_;
+    PressureSolveStatistics pressure_stats_;
     Real previous_dt_ = 0;
     std::optional<FibreLinkTimeStep> link_time_step_;
     AlignedVector<Real> pair_rate_;

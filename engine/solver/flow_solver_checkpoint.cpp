@@ -88,6 +88,7 @@ void FlowSolver<D>::save_state(CheckpointWriter& out) const {
     out.value(static_cast<std::int32_t>(limited_by_));
     out.value(rebuilds_);
     save_statistics(out, viscous_stats_);
+    save_statistics(out, pressure_stats_);
     for (std::size_t k = 0; k < phase_count; ++k) {
         out.value(phase_times_.seconds(static_cast<Phase>(k)));
     }
@@ -117,6 +118,7 @@ void FlowSolver<D>::restore_state(CheckpointReader& in) {
     limited_by_ = static_cast<TimeStepCriterion>(in.value<std::int32_t>());
     rebuilds_ = in.value<std::uint64_t>();
     viscous_stats_ = restore_statistics(in);
+    pressure_stats_ = restore_pressure_statistics(in);
     phase_times_ = PhaseTimes{};
     for (std::size_t k = 0; k < phase_count; ++k) {
         phase_times_.add(static_cast<Phase>(k), in.value<double>());

@@ -80,6 +80,20 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .choice("fibre_link_solver", "implicit", {"explicit", "implicit"},
                 "fibre link tension: linearised backward Euler per fibre, or explicit with the "
                 "fibre-link time-step limit")
+        .choice("pressure_solver", d.pressure_solver, {"weakly_compressible", "implicit"},
+                "pressure: the Tait equation of state at the acoustic dt (model.md section 6), "
+                "or the implicit incompressible step at the velocity dt (incompressible.md)")
+        .real("velocity_cfl", 0.4, "", "implicit pressure: dt <= velocity_cfl h / max|v|", 0.01,
+              1.0)
+        .real("dt_max", 0.005, "s", "implicit pressure: the largest time step", 1e-7, 1.0)
+        .real("pressure_tolerance", 1e-3, "",
+              "implicit pressure: root mean square relative density error a solve leaves", 1e-7,
+              0.1)
+        .integer("pressure_max_iterations", 500, "implicit pressure: iteration cap of a solve", 1,
+                 1000000)
+        .integer("pressure_max_failures", 100,
+                 "implicit pressure: the run stops after this many unconverged solves", 1,
+                 1000000000)
         // The run loop's (run/flow_run.cpp), for every flow case.
         .real("checkpoint_interval_min", 10.0, "min",
               "wall-clock minutes between checkpoints (checkpoint.bin); 0: only at the end", 0.0,
@@ -164,6 +178,18 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
     if (s.wall_slip == WallSlip::interface && s.wall_model != WallModel::dummy) {
         throw InputError("wall_slip = interface needs wall_model = dummy (the repulsive wall "
                          "has its own friction, wall_viscosity: model.md section 4)");
+    }
+    s.pressure_solver = pick<PressureSolver>(
+        c.text("pressure_solver"), {{"weakly_compressible", PressureSolver::weakly_compressible},
+                                    {"implicit", PressureSolver::implicit}});
+    s.velocity_cfl = c.real("velocity_cfl");
+    s.dt_max = c.real("dt_max");
+    s.pressure_tolerance = c.real("pressure_tolerance");
+    s.pressure_max_iterations = static_cast<int>(c.integer("pressure_max_iterations"));
+    s.pressure_max_failures = static_cast<int>(c.integer("pressure_max_failures"));
+    if (s.pressure_solver == PressureSolver::implicit && s.wall_model != WallModel::dummy) {
+        throw InputError("pressure_solver = implicit needs wall_model = dummy (the implicit "
+                         "pressure's boundary is the dummy wall: incompressible.md)");
     }
     return s;
 }

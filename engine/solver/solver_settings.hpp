@@ -31,6 +31,11 @@ enum class DensityDiffusion { none, molteni, fourtakas };
 // past the interface yield stress tau_0i with the coefficient eta_i; dummy walls only.
 enum class WallSlip { none, interface };
 
+// The pressure (incompressible.md): model.md's Tait equation of state in the weakly
+// compressible predictor-corrector at the acoustic dt, or the implicit incompressible step
+// (solver/incompressible_pressure.hpp) at the velocity CFL dt.
+enum class PressureSolver { weakly_compressible, implicit };
+
 // Defaults a case may change before the keys are declared (the verification cases use
 // water, other rheologies, other coef_c).
 struct SolverDefaults {
@@ -49,10 +54,11 @@ struct SolverDefaults {
     Real wall_viscosity = 0.2;
     std::string depth_ramp = "sphysics";
     std::string kernel_correction = "shepard";
-    std::string viscosity_solver = "explicit";      // or "implicit"
-    std::string viscous_form = "stress_divergence"; // or "pair"
-    std::string wall_model = "dummy";               // or "repulsive" (model.md section 4)
-    std::string density_diffusion = "fourtakas";    // or "molteni", "none"
+    std::string viscosity_solver = "explicit";           // or "implicit"
+    std::string viscous_form = "stress_divergence";      // or "pair"
+    std::string wall_model = "dummy";                    // or "repulsive" (model.md section 4)
+    std::string density_diffusion = "fourtakas";         // or "molteni", "none"
+    std::string pressure_solver = "weakly_compressible"; // or "implicit"
 };
 
 SolverDefaults default_solver_settings(int dimension);
@@ -63,7 +69,9 @@ SolverDefaults default_solver_settings(int dimension);
 // mu_B, tau_B, mu0_over_muB, papanastasiou_m, hb_consistency, hb_index, wall_viscosity,
 // wall_velocity_gain, depth_ramp, viscosity_solver, viscous_form, cg_tolerance,
 // cg_max_iterations, cg_max_failures, fibre_link_solver, wall_model, density_diffusion,
-// density_diffusion_delta, wall_slip, wall_yield_stress, wall_slip_coefficient.
+// density_diffusion_delta, wall_slip, wall_yield_stress, wall_slip_coefficient,
+// pressure_solver, velocity_cfl, dt_max, pressure_tolerance, pressure_max_iterations,
+// pressure_max_failures.
 void add_solver_parameters(ParameterSchema& schema, const SolverDefaults& defaults);
 
 struct SolverSettings {
@@ -104,12 +112,21 @@ struct SolverSettings {
     Real cg_tolerance = 1e-6;    // relative residual |b - A x| / |b| of a solve
     int cg_max_iterations = 500; // a solve that has not converged by then has failed
     int cg_max_failures = 10;    // the run stops at this many failed solves
+    PressureSolver pressure_solver = PressureSolver::weakly_compressible;
+    // With the implicit pressure: dt = min(velocity_cfl h / max|v|, cfl sqrt(h / max|a|),
+    // dt_max, the moving parts' limit) (incompressible.md, step 5).
+    Real velocity_cfl = 0.4;
+    Real dt_max = 0.005;            // s
+    Real pressure_tolerance = 1e-3; // root mean square relative density error of a solve
+    int pressure_max_iterations = 500;
+    int pressure_max_failures = 100; // the run stops at this many unconverged pressure solves
 };
 
 // Throws InputError if viscosity_solver = implicit with viscous_form = stress_divergence
 // (the implicit operator is the pair form: model.md section 6, "Note for the implicit step"),
 // or wall_slip = interface with wall_model = repulsive (the repulsive wall has its own
-// friction law, model.md section 4).
+// friction law, model.md section 4), or pressure_solver = implicit with wall_model =
+// repulsive (the implicit step's boundary is the dummy wall).
 // With wall_model = dummy the repulsive wall's keys (wall_viscosity, wall_velocity_gain,
 // depth_ramp) are read but not used.
 SolverSettings read_solver_settings(const Config& config, int dimension);

@@ -1,5 +1,6 @@
 #pragma once
-// ViscousSolveStatistics in a checkpoint (the solver's own and the run loop's copy).
+// ViscousSolveStatistics and PressureSolveStatistics in a checkpoint (the solver's own and the run
+// loop's copy).
 #include "io/checkpoint.hpp"
 #include "solver/flow_solver.hpp"
 
@@ -24,6 +25,26 @@ inline ViscousSolveStatistics restore_statistics(CheckpointReader& in) {
     s.max_relative_residual = in.value<Real>();
     s.step_iterations = in.value<int>();
     s.step_relative_residual = in.value<Real>();
+    return s;
+}
+
+inline void save_statistics(CheckpointWriter& out, const PressureSolveStatistics& s) {
+    out.value(s.solves);
+    out.value(s.iterations);
+    out.value(s.failures);
+    out.value(s.max_iterations);
+    out.value(s.max_mean_error);
+    out.value(s.step_iterations);
+}
+
+inline PressureSolveStatistics restore_pressure_statistics(CheckpointReader& in) {
+    PressureSolveStatistics s;
+    s.solves = in.value<std::uint64_t>();
+    s.iterations = in.value<std::uint64_t>();
+    s.failures = in.value<std::uint64_t>();
+    s.max_iterations = in.value<int>();
+    s.max_mean_error = in.value<Real>();
+    s.step_iterations = in.value<int>();
     return s;
 }
 

@@ -3,7 +3,8 @@
 // index, monitors and indices, byte for byte, at 1 and 2 threads. The interruption falls
 // where the lost state would change the result: in the slump test's quiet spell (the
 // flow-stop watch has its start and must end the run at the same step), and in the dam
-// break after the first experimental points (the front history behind its error indices).
+// break after the first experimental points (the front history behind its error indices);
+// and a column on the implicit pressure (its state: the pressure, the warm start).
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -43,6 +44,14 @@ std::vector<std::string> dambreak_run(const fs::path& out, int threads) {
     return {"--case",    "dambreak-2d",          "--set", "dx=0.0146",
             "--set",     "output_interval=0.02", "--out", out.string(),
             "--threads", std::to_string(threads)};
+}
+
+// The settled column with the implicit pressure (its warm start is the pressure field the
+// checkpoint keeps), to t = 0.5 s, a row every 0.02 s. About 1.5 s of wall time.
+std::vector<std::string> implicit_column_run(const fs::path& out, int threads) {
+    return {"--case", "hydrostatic-2d", "--set",     "pressure_solver=implicit",
+            "--set",  "t_end=0.5",      "--set",     "output_interval=0.02",
+            "--out",  out.string(),     "--threads", std::to_string(threads)};
 }
 
 using CaseRun = std::vector<std::string> (*)(const fs::path&, int);
@@ -102,6 +111,14 @@ protected:
         restart_and_compare(threads, b["steps"].get<int>(), 16);
     }
 
+    void implicit_column_restarts(int threads) {
+        const auto [a, b] = run_both(implicit_column_run, threads, 8);
+        ASSERT_EQ(b["status"], "interrupted");
+        ASSERT_LT(b["simulated_time_s"].get<double>(), a["simulated_time_s"].get<double>())
+            << "the run ended before the signal";
+        restart_and_compare(threads, b["steps"].get<int>(), 20);
+    }
+
     fs::path dir_;
 };
 
@@ -119,6 +136,10 @@ TEST_F(RestartCaseTest, DamBreakWithItsFrontHistoryRestartsBitForBitOneThread) {
 
 TEST_F(RestartCaseTest, DamBreakWithItsFrontHistoryRestartsBitForBitTwoThreads) {
     dambreak_restarts(2);
+}
+
+TEST_F(RestartCaseTest, ImplicitPressureColumnRestartsBitForBitTwoThreads) {
+    implicit_column_restarts(2);
 }
 
 } // namespace

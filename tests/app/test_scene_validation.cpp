@@ -94,6 +94,10 @@ TEST_F(SceneValidationTest, ImpossibleScenesAreRefusedNamingTheKey) {
     expect_refused_scene(
         "--case slump-mini-2d --set wall_slip=interface --set wall_yield_stress=-1",
         {"wall_yield_stress"});
+    // The implicit pressure's boundary is the dummy wall (incompressible.md).
+    expect_refused_scene(
+        "--case slump-mini-2d --set wall_model=repulsive --set pressure_solver=implicit",
+        {"pressure_solver = implicit", "wall_model = dummy"});
     // Free slip under a wall stress above tau_0i: no steady channel flow.
     expect_refused_scene("--case poiseuille-2d --set wall_slip=interface --set wall_yield_stress=0 "
                          "--set wall_slip_coefficient=0",

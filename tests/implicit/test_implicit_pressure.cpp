@@ -1,0 +1,172 @@
+// The implicit incompressible pressure (incompressible.md; solver/incompressible_pressure.hpp)
+// on a settled column: its pressure against rho0 g (H - z), its volume, its steps against
+// the weakly compressible step's; the same numbers on 1 and 2 threads; an unconverged
+// solve that stops the run. Experimental: perf/incompressible/README.md says where it
+// holds and where it does not.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "engine_run_support.hpp"
+#include "measure/hydrostatic_pressure.hpp"
+#include "solver/flow_solver.hpp"
+#include "solver/dummy_tank.hpp"
+#include "solver/solver_test_support.hpp"
+
+namespace ecc {
+namespace {
+
+SolverSettings implicit_water(int dimension, Real dx) {
+    SolverSettings s = test::water(dimension, dx);
+    s.wall_model = WallModel::dummy;
+    s.density_filter_interval = 0;
+    s.material.plastic_viscosity = 2.0; // settles within the run
+    s.pressure_solver = PressureSolver::implicit;
+    s.viscous_form = ViscousForm::pair;
+    s.implicit_viscosity = true;
+    return s;
+}
+
+template <int D>
+Real largest_speed(const Particles& p) {
+    Real v2 = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        Real s = 0;
+        for (int d = 0; d < D; ++d) {
+            s += p.v[d][a] * p.v[d][a];
+        }
+        v2 = std::max(v2, s);
+    }
+    return std::sqrt(v2);
+}
+
+// The mean height of the top layer's particles: the column's volume per unit base.
+template <int D>
+Real top_height(const Particles& p, Real dx) {
+    Real top = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        top = std::max(top, p.x[D - 1][a]);
+    }
+    Real sum = 0;
+    int count = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        if (p.x[D - 1][a] > top - dx / 2) {
+            sum += p.x[D - 1][a];
+            ++count;
+        }
+    }
+    return sum / count;
+}
+
+struct ColumnRun {
+    Real largest_error;  // the largest relative error of a layer in the lower half
+    Real wall_row_error; // the bottom layer's
+    Real height_change;  // of the top layer, relative to the column's height
+    Real speed;          // the largest at the end
+    std::uint64_t steps;
+};
+
+template <int D>
+ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end) {
+    FlowSolver<D> solver(test::dummy_tank<D>(s, width, rows), s);
+    const Real height = rows * s.dx;
+    const Real top_before = top_height<D>(solver.fluid(), s.dx);
+    while (solver.time() < t_end) {
+        solver.step();
+        const auto problem = solver.check_stability();
+        EXPECT_FALSE(problem) << "step " << solver.steps() << ": " << problem->detail;
+        if (problem) {
+            break;
+        }
+    }
+    const Real rho_g = 1000 * 9.81;
+    const auto layers = hydrostatic_layers<D>(solver.fluid(), s.dx, rho_g, 0);
+    EXPECT_GE(layers.size(), static_cast<std::size_t>(rows - 2));
+    ColumnRun run{0, 0, 0, largest_speed<D>(solver.fluid()), solver.steps()};
+    const Real bottom = layers.front().expected;
+    run.wall_row_error = std::abs(layers.front().mean - bottom) / bottom;
+    for (const PressureLayer& layer : layers) {
+        if (layer.expected > 0.5 * bottom) {
+            run.largest_error =
+                std::max(run.largest_error, std::abs(layer.mean - layer.expected) / layer.expected);
+        }
+    }
+    run.height_change = std::abs(top_height<D>(solver.fluid(), s.dx) - top_before) / height;
+    return run;
+}
+
+// 2D, 25 rows at dx = 4 mm in a 10 cm tank, 2 s, the implicit viscous step: measured, the
+// lower half's layers within 1.9 %, the wall row 0.8 %, the top layer 0.05 % of H from where
+// it started, 2,896 steps (the weakly compressible step would take ~19,000: its acoustic dt
+// for a 10 cm column is 0.2 h / c0 = 105 us).
+TEST(ImplicitPressure, HydrostaticColumn2D) {
+    const SolverSettings s = implicit_water(2, 0.004);
+    const ColumnRun run = settle<2>(s, 0.1, 25, 2.0);
+    EXPECT_LT(run.largest_error, 0.02);
+    EXPECT_LT(run.wall_row_error, 0.02);
+    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+    EXPECT_LT(run.steps, 3000u);
+}
+
+// 3D with the Wendland kernel (as the weakly compressible test), 12 rows at dx = 8 mm,
+// 1.5 s: measured 0.8 %, the wall row 0.1 %, the top 0.29 % of H, 1,430 steps.
+TEST(ImplicitPressure, HydrostaticColumn3D) {
+    SolverSettings s = implicit_water(3, 0.008);
+    s.kernel = KernelType::wendland_c2;
+    const ColumnRun run = settle<3>(s, 0.08, 12, 1.5);
+    EXPECT_LT(run.largest_error, 0.02);
+    EXPECT_LT(run.wall_row_error, 0.02);
+    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+}
+
+// A disturbed column: the same numbers, bit for bit, on 1 and 2 threads.
+TEST(ImplicitPressure, SameResultOnOneAndTwoThreads) {
+    auto run = [](int threads) {
+        tbb::global_control control(tbb::global_control::max_allowed_parallelism,
+                                    static_cast<std::size_t>(threads));
+        const SolverSettings s = implicit_water(2, 0.004);
+        FlowScene<2> scene = test::dummy_tank<2>(s, 0.1, 25);
+        for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+            scene.fluid.v[0][a] = 0.02 * std::sin(37.0 * static_cast<Real>(a));
+        }
+        FlowSolver<2> solver(std::move(scene), s);
+        for (int k = 0; k < 60; ++k) {
+            solver.step();
+        }
+        std::vector<Real> state;
+        const Particles& p = solver.fluid();
+        for (std::size_t a = 0; a < p.size(); ++a) {
+            state.insert(state.end(), {p.x[0][a], p.x[1][a], p.v[0][a], p.v[1][a], p.p[a]});
+        }
+        state.push_back(solver.time());
+        return state;
+    };
+    const std::vector<Real> one = run(1), two = run(2);
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        ASSERT_EQ(one[i], two[i]) << "value " << i;
+    }
+}
+
+// A solve held to one iteration below an unreachable tolerance fails, and at
+// pressure_max_failures the stability check stops the run (the run loop: exit 3).
+TEST(ImplicitPressure, UnconvergedSolvesStopTheRun) {
+    SolverSettings s = implicit_water(2, 0.004);
+    s.pressure_tolerance = 1e-7;
+    s.pressure_max_iterations = 1;
+    s.pressure_max_failures = 2;
+    FlowSolver<2> solver(test::dummy_tank<2>(s, 0.1, 25), s);
+    solver.step();
+    EXPECT_EQ(solver.pressure_solve_statistics().failures, 1u);
+    EXPECT_FALSE(solver.check_stability());
+    solver.step();
+    const auto problem = solver.check_stability();
+    ASSERT_TRUE(problem);
+    EXPECT_EQ(problem->reason, "implicit pressure solve failed");
+}
+
+} // namespace
+} // namespace ecc
