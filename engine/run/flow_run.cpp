@@ -243,7 +243,7 @@ void run_flow(RunContext& context, FlowScene<D> scene, const SolverSettings& set
                 ? 0.0
                 : static_cast<double>(solves.iterations) / static_cast<double>(solver.steps());
         summary.indices["pressure_iterations_max"] = solves.max_iterations;
-        summary.indices["pressure_density_error_max"] = solves.max_mean_error;
+        summary.indices["pressure_density_error_max"] = solves.max_density_error;
         summary.indices["pressure_failures"] = static_cast<double>(solves.failures);
     }
     summary.indices["dt_mean_s"] =

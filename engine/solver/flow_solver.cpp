@@ -676,7 +676,7 @@ void FlowSolver<D>::step_incompressible() {
         ++s.solves;
         s.iterations += static_cast<std::uint64_t>(result.iterations);
         s.max_iterations = std::max(s.max_iterations, result.iterations);
-        s.max_mean_error = std::max(s.max_mean_error, result.density_error);
+        s.max_density_error = std::max(s.max_density_error, result.density_error);
         s.step_iterations = result.iterations;
         if (!result.converged) {
             ++s.failures;

@@ -54,8 +54,8 @@ struct PressureSolveStatistics {
     std::uint64_t iterations = 0;
     std::uint64_t failures = 0; // solves that did not reach pressure_tolerance in the cap
     int max_iterations = 0;
-    Real max_mean_error = 0; // the largest mean relative density error a solve ended with
-    int step_iterations = 0; // the last step's
+    Real max_density_error = 0; // the largest rms relative density error a solve ended with
+    int step_iterations = 0;    // the last step's
 };
 
 class CheckpointWriter;

@@ -33,7 +33,7 @@ inline void save_statistics(CheckpointWriter& out, const PressureSolveStatistics
     out.value(s.iterations);
     out.value(s.failures);
     out.value(s.max_iterations);
-    out.value(s.max_mean_error);
+    out.value(s.max_density_error);
     out.value(s.step_iterations);
 }
 
@@ -43,7 +43,7 @@ inline PressureSolveStatistics restore_pressure_statistics(CheckpointReader& in)
     s.iterations = in.value<std::uint64_t>();
     s.failures = in.value<std::uint64_t>();
     s.max_iterations = in.value<int>();
-    s.max_mean_error = in.value<Real>();
+    s.max_density_error = in.value<Real>();
     s.step_iterations = in.value<int>();
     return s;
 }

@@ -12,8 +12,8 @@
 
 #include "engine_run_support.hpp"
 #include "measure/hydrostatic_pressure.hpp"
-#include "solver/flow_solver.hpp"
 #include "solver/dummy_tank.hpp"
+#include "solver/flow_solver.hpp"
 #include "solver/solver_test_support.hpp"
 
 namespace ecc {
@@ -28,19 +28,6 @@ SolverSettings implicit_water(int dimension, Real dx) {
     s.viscous_form = ViscousForm::pair;
     s.implicit_viscosity = true;
     return s;
-}
-
-template <int D>
-Real largest_speed(const Particles& p) {
-    Real v2 = 0;
-    for (std::size_t a = 0; a < p.size(); ++a) {
-        Real s = 0;
-        for (int d = 0; d < D; ++d) {
-            s += p.v[d][a] * p.v[d][a];
-        }
-        v2 = std::max(v2, s);
-    }
-    return std::sqrt(v2);
 }
 
 // The mean height of the top layer's particles: the column's volume per unit base.
@@ -65,7 +52,6 @@ struct ColumnRun {
     Real largest_error;  // the largest relative error of a layer in the lower half
     Real wall_row_error; // the bottom layer's
     Real height_change;  // of the top layer, relative to the column's height
-    Real speed;          // the largest at the end
     std::uint64_t steps;
 };
 
@@ -85,7 +71,7 @@ ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end) {
     const Real rho_g = 1000 * 9.81;
     const auto layers = hydrostatic_layers<D>(solver.fluid(), s.dx, rho_g, 0);
     EXPECT_GE(layers.size(), static_cast<std::size_t>(rows - 2));
-    ColumnRun run{0, 0, 0, largest_speed<D>(solver.fluid()), solver.steps()};
+    ColumnRun run{0, 0, 0, solver.steps()};
     const Real bottom = layers.front().expected;
     run.wall_row_error = std::abs(layers.front().mean - bottom) / bottom;
     for (const PressureLayer& layer : layers) {

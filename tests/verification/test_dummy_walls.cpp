@@ -8,10 +8,11 @@
 
 #include "boundary/dummy_sampling.hpp"
 #include "engine_run_support.hpp"
+#include "measure/flow_stop.hpp"
 #include "measure/hydrostatic_pressure.hpp"
 #include "scene/lattice_fill.hpp"
-#include "solver/flow_solver.hpp"
 #include "solver/dummy_tank.hpp"
+#include "solver/flow_solver.hpp"
 #include "solver/solver_test_support.hpp"
 
 namespace ecc {
@@ -26,19 +27,6 @@ SolverSettings dummy_water(int dimension, Real dx) {
     s.density_filter_interval = 0;
     s.material.plastic_viscosity = 2.0; // settles within the run
     return s;
-}
-
-template <int D>
-Real largest_speed(const Particles& p) {
-    Real v2 = 0;
-    for (std::size_t a = 0; a < p.size(); ++a) {
-        Real s = 0;
-        for (int d = 0; d < D; ++d) {
-            s += p.v[d][a] * p.v[d][a];
-        }
-        v2 = std::max(v2, s);
-    }
-    return std::sqrt(v2);
 }
 
 template <int D>
