@@ -15,3 +15,7 @@ target_link_libraries(ecc
            nlohmann_json::nlohmann_json
            CLI11::CLI11 ZLIB::ZLIB
     PRIVATE ecc_options)
+if(MPI_CXX_FOUND)
+    target_link_libraries(ecc PUBLIC MPI::MPI_CXX)
+    target_compile_definitions(ecc PRIVATE ECC_WITH_MPI)
+endif()

@@ -8,6 +8,7 @@ packages=(
     libeigen3-dev libxsimd-dev libtbb-dev
     libtomlplusplus-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev zlib1g-dev
     libgtest-dev libgmock-dev libbenchmark-dev
+    libopenmpi-dev openmpi-bin
     valgrind chromium
 )
 

@@ -14,6 +14,7 @@
 #include "app/bridging_command.hpp"
 #include "app/case_registry.hpp"
 #include "app/run_driver.hpp"
+#include "app/sweep_command.hpp"
 #include "core/error.hpp"
 
 namespace ecc {
@@ -164,6 +165,34 @@ int run_command_line(int argc, char** argv) {
     analyse_command->add_option("--out", analyse_out,
                                 "Output directory (default RUN_DIR/analysis)");
 
+    SweepOptions sweep;
+    std::string sweep_config;
+    int sweep_jobs = 1, sweep_threads = 1;
+    CLI::App* sweep_command = app.add_subcommand(
+        "sweep", "A case run at every point of --vary lists (full factorial, or --zip), each in "
+                 "its own run directory; resumable; DIR/sweep.csv and DIR/sweep.png");
+    sweep_command->add_option("--case", sweep.case_name, "Built-in case to run")->required();
+    sweep_command
+        ->add_option("--vary", sweep.vary, "KEY=V1,V2,...: the values of one key (repeatable)")
+        ->required()
+        ->allow_extra_args(false);
+    sweep_command->add_flag("--zip", sweep.zip,
+                            "Pair the --vary lists element-wise instead of their full factorial");
+    auto* sweep_config_option =
+        sweep_command->add_option("--config", sweep_config, "TOML file for every run")
+            ->check(CLI::ExistingFile);
+    sweep_command->add_option("--set", sweep.assignments, "key=value for every run (repeatable)")
+        ->allow_extra_args(false);
+    auto* sweep_jobs_option =
+        sweep_command->add_option("--jobs", sweep_jobs, "Runs at once (default: see --threads)")
+            ->check(CLI::Range(1, 1024));
+    auto* sweep_threads_option =
+        sweep_command
+            ->add_option("--threads", sweep_threads,
+                         "Threads a run (default: jobs x threads = the cores)")
+            ->check(CLI::Range(1, 1024));
+    sweep_command->add_option("--out", sweep.out_dir, "The sweep's directory")->required();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -173,7 +202,7 @@ int run_command_line(int argc, char** argv) {
         return exit_bad_input;
     }
 
-    for (const CLI::App* command : {bridging_command, analyse_command}) {
+    for (const CLI::App* command : {bridging_command, analyse_command, sweep_command}) {
         if (command->parsed()) {
             if (const auto option = run_option_given(run_options)) {
                 report_error(fmt::format("{}: an option of a case run, not of `ecc_engine {}` "
@@ -213,6 +242,20 @@ int run_command_line(int argc, char** argv) {
             analyse.layer_spacing = given(layer_spacing_option, layer_spacing);
             analyse.out_dir = analyse_out;
             return run_analyse_command(analyse);
+        });
+    }
+    if (sweep_command->parsed()) {
+        return reporting_errors([&] {
+            if (sweep_config_option->count() > 0) {
+                sweep.config_file = sweep_config;
+            }
+            if (sweep_jobs_option->count() > 0) {
+                sweep.jobs = sweep_jobs;
+            }
+            if (sweep_threads_option->count() > 0) {
+                sweep.threads = sweep_threads;
+            }
+            return run_sweep_command(sweep);
         });
     }
     if (list) {
