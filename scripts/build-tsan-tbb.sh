@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds Debian's own oneTBB (the source package of the installed libtbb-dev, with the
 # Debian patches) with -fsanitize=thread into build/tbb-tsan/install, for the tsan
-# presets (README "Building and testing"). Debian's libtbb.so is not instrumented, so
+# presets (docs/user-guide.md, "Building and testing"). Debian's libtbb.so is not instrumented, so
 # TSan cannot see the synchronisation inside it and reports a race in every parallel_for.
 # Only libtbb is built (no tests, no tbbmalloc, no tbbbind). Idempotent: does nothing
 # once the prefix holds a finished build; the first run needs root or sudo (it adds a

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Plot the monitors of a flow run (README "Outputs": monitors.csv).
+"""Plot the monitors of a flow run (docs/user-guide.md, "Outputs": monitors.csv).
 
 Reads RUN_DIR/monitors.csv and writes RUN_DIR/monitors.png: one panel per monitor column
 against the simulated time (`time_s`; `step` is left out, it is the time axis again). The
@@ -14,8 +14,9 @@ from pathlib import Path
 
 from plot_support import plt, read_columns, save_png
 
-# dt_limit's codes (README: monitors.csv)
-DT_LIMITS = {0: "acceleration", 1: "acoustic", 2: "viscous", 3: "fibre link"}
+# dt_limit's codes (docs/user-guide.md: monitors.csv)
+DT_LIMITS = {0: "acceleration", 1: "acoustic", 2: "viscous", 3: "fibre link", 4: "velocity",
+             5: "dt_max", 6: "moving part"}
 
 
 def main():

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The CI sanitizer job (README "Building and testing"), run after the Release suite:
+# The CI sanitizer job (docs/user-guide.md, "Building and testing"), run after the Release suite:
 # AddressSanitizer + UndefinedBehaviorSanitizer (presets asan, asan-ci) over the short tests
 # of the engine's areas (solver, neighbours, sph, particles, fibres, io, config, implicit,
 # app: the run loop, checkpoints and restarts through the real executable).

@@ -2,7 +2,7 @@
 # Carries a full-length validation run (tests/validation/test_full_length_runs.cpp: hours
 # on 2 cores) across working sessions that are shorter than the run and may land on another
 # machine. The state between sessions is committed under perf/validation/relay/CASE/:
-#   checkpoint.bin, config.toml    the run's restart files (README: --restart)
+#   checkpoint.bin, config.toml    the run's restart files (docs/user-guide.md: --restart)
 #   commit                         the commit whose engine runs it
 #   isa                            the instruction set every leg builds that commit for:
 #                                  x86-64-v4 (AVX-512) when the first leg's machine has it,

@@ -1,6 +1,6 @@
 #pragma once
 // Checkpoint files: the complete state of a run in one binary file, so that a restart
-// continues it bit for bit (README "Outputs", checkpoint.bin).
+// continues it bit for bit (docs/user-guide.md, "Outputs": checkpoint.bin).
 //
 // Layout (native byte order; the magic's bytes tell a foreign order apart):
 //   magic "ECCCKPT\n" (8 bytes) | u32 format version | u32 n + n bytes: engine version |

@@ -1,5 +1,5 @@
 // Bad geometry keys of the workability tests and castings: exit status 2, one line on
-// stderr naming the key, and nothing written (as every bad input: README, "Running").
+// stderr naming the key, and nothing written (as every bad input: docs/user-guide.md, "Running").
 #include <gtest/gtest.h>
 
 #include "cases/case_run_support.hpp"

@@ -29,7 +29,7 @@ TYPED_TEST_SUITE(KernelTest, KernelCases);
 // h/dx as model.md section 3 sets it: 1.3 in 2D, 1.5 in 3D. Except Wendland C2 in 2D:
 // at h/dx = 1.3 its lattice errors are 1.05e-2 (sum W) and 2.6e-2 (moment), just past
 // the tolerances below, so it is held to them at h/dx = 1.4 (errors 6.7e-3, 9.5e-3);
-// 2D cases that choose wendland_c2 should use h_over_dx >= 1.4 (README, "Kernels").
+// 2D cases that choose wendland_c2 should use h_over_dx >= 1.4 (docs/user-guide.md, "Kernels").
 template <class Kernel>
 constexpr Real h_over_dx(int d) {
     if (d == 3) {

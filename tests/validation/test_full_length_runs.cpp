@@ -2,7 +2,7 @@
 // tests and castings): the 2D slump cones, the V-funnel, the U-box and the beam casting,
 // with the implicit viscous step (viscosity_solver = implicit, viscous_form = pair: the
 // explicit viscous limit of mu_0 = 1000 mu_B would need ~1e8 steps). Each writes its
-// summary to perf/validation/<case>.json; the README's validation table sets those figures
+// summary to perf/validation/<case>.json; docs/validation.md's table sets those figures
 // beside the source study's and the experiments'. As with the material law
 // (test_bridging_validation.cpp), the comparison is reported, not enforced: the tests assert
 // the physical facts every correct run has. Hours each on 2 cores (label validation).

@@ -19,7 +19,7 @@ nlohmann::json run_case(const test::TempDir& dir, const std::string& arguments) 
 // The wall: the repulsive wall with one layer of particles lets the fluid slip (measured
 // ~6 % of u_max at nu_w = 2 nu), so the profile misses the no-slip parabola by ~9 % (L2);
 // this asserts the slip stays below 10 % of u_max and the L2 error below 15 %, and the
-// README lists the gap against the 3 % target.
+// docs/validation.md lists the gap against the 3 % target.
 TEST(ChannelFlows, PoiseuilleBulkCurvatureMatchesTheViscosity) {
     const test::TempDir dir;
     const auto summary = run_case(dir, "--case poiseuille-2d");

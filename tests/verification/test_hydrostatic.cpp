@@ -22,7 +22,7 @@ using test::water;
 //
 // Run without kernel correction: with the Shepard correction the wall layers carry
 // 6-14 % less pressure than hydrostatic (the repulsive wall, not the pressure, then holds
-// the bottom layers: README, "Verification status").
+// the bottom layers: docs/validation.md, "Verification status").
 TEST(FlowSolver, HydrostaticPressureOfASettledColumn2D) {
     SolverSettings s = water(2, 0.004);
     s.correction = KernelCorrection::none;
