@@ -6,9 +6,12 @@
 // when it gets there), flow_stopped and flow_stop_s (measure/flow_stop.hpp).
 #include "cases/slump_case.hpp"
 
+#include <numbers>
+
 #include <fmt/format.h>
 
 #include "cases/workability_common.hpp"
+#include "measure/bingham_heap.hpp"
 #include "measure/first_time.hpp"
 #include "measure/spread.hpp"
 
@@ -72,6 +75,23 @@ void run_slump(RunContext& context) {
     run_flow<D>(context, std::move(scene), s, m);
 }
 
+// tau_B from a measured spread: the Bingham heap of the cone's fill (2D: its trapezoid's
+// area; 3D: the frustum's volume).
+std::optional<double> heap_first_guess(int dimension, const Config& c, const std::string& index,
+                                       const std::string& key, double measured) {
+    if (key != "tau_B" || index != "spread_m") {
+        return std::nullopt;
+    }
+    const double top = c.real("cone_top_diameter"), bottom = c.real("cone_bottom_diameter");
+    const double height = c.real("cone_height"), rho = c.real("rho0"), g = c.real("gravity");
+    if (dimension == 2) {
+        return heap_yield_stress_2d((top + bottom) / 2 * height, measured, rho, g);
+    }
+    const double r1 = top / 2, r2 = bottom / 2;
+    const double volume = std::numbers::pi * height * (r1 * r1 + r1 * r2 + r2 * r2) / 3;
+    return heap_yield_stress_3d(volume, measured, rho, g);
+}
+
 } // namespace
 
 CaseDefinition slump_case(const SlumpCaseDefaults& d) {
@@ -105,6 +125,12 @@ CaseDefinition slump_case(const SlumpCaseDefaults& d) {
         .description = d.description,
         .parameters = parameters,
         .run = dimension == 2 ? std::function<void(RunContext&)>(run_slump<2>) : run_slump<3>,
+        .indices = {"spread_m", "Gamma", "t500_s", "flow_stop_s"},
+        .first_guess =
+            [dimension](const Config& c, const std::string& index, const std::string& key,
+                        double measured) {
+                return heap_first_guess(dimension, c, index, key, measured);
+            },
     };
 }
 

@@ -123,7 +123,11 @@ CaseDefinition ubox_case(const std::string& name, const std::string& description
         add_release_parameters(s, "gate", "lifted");
         return s;
     };
-    return {.name = name, .description = description, .parameters = parameters, .run = run};
+    return {.name = name,
+            .description = description,
+            .parameters = parameters,
+            .run = run,
+            .indices = {"H_m", "H1_m", "L", "levelling_stop_s", "fibres_passed"}};
 }
 
 SceneBuilder ubox_scene_builder() {

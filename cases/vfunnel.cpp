@@ -140,6 +140,8 @@ const RegisterSceneCase registered{
         .description = "Mortar V-funnel: discharge time t, R = 10/t, max outlet speed",
         .parameters = vfunnel_parameters,
         .run = run,
+        .indices = {"discharged_fraction", "t_discharge_s", "R", "t_discharge_100_s",
+                    "max_outlet_speed_m_s"},
     },
     [](const Config& c) -> AnyFlowScene { return vfunnel_scene(c, read_solver_settings(c, 3)); }};
 

@@ -5,6 +5,7 @@
 // what they wait for, so that `--case ubox` says so instead of "unknown case".
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,14 @@ struct CaseDefinition {
     std::function<void(RunContext&)> run;
     // Casting cases only (empty otherwise): their specimen analysis of a run.
     std::function<SpecimenAnalysis(const Config&)> specimen_analysis = {};
+    // The workability tests' own indices (summary.json), the ones `ecc_engine calibrate`
+    // fits to a measurement; empty for cases that are not such tests.
+    std::vector<std::string> indices = {};
+    // An exact solution's value of `key` for a measured `index` (calibration.md: "First
+    // guesses from the exact solutions"), if the case has one for that pair.
+    std::function<std::optional<double>(const Config&, const std::string& index,
+                                        const std::string& key, double measured)>
+        first_guess = {};
 };
 
 class CaseRegistry {

@@ -12,6 +12,7 @@
 
 #include "app/analyse_command.hpp"
 #include "app/bridging_command.hpp"
+#include "app/calibrate_command.hpp"
 #include "app/case_registry.hpp"
 #include "app/run_driver.hpp"
 #include "app/sweep_command.hpp"
@@ -193,6 +194,25 @@ int run_command_line(int argc, char** argv) {
             ->check(CLI::Range(1, 1024));
     sweep_command->add_option("--out", sweep.out_dir, "The sweep's directory")->required();
 
+    CalibrateOptions calibrate;
+    int calibrate_jobs = 1, calibrate_threads = 1;
+    CLI::App* calibrate_command = app.add_subcommand(
+        "calibrate", "Fit case keys (tau_B, mu_B, ...) to measured indices: FILE.toml names the "
+                     "parameters, measurements and resolution ladder; DIR/calibration.json");
+    calibrate_command->add_option("FILE", calibrate.file, "The calibration file (TOML)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    auto* calibrate_jobs_option =
+        calibrate_command->add_option("--jobs", calibrate_jobs, "Runs at once (default: the cores)")
+            ->check(CLI::Range(1, 1024));
+    auto* calibrate_threads_option =
+        calibrate_command
+            ->add_option("--threads", calibrate_threads,
+                         "Threads a run (default: jobs x threads = the cores)")
+            ->check(CLI::Range(1, 1024));
+    calibrate_command->add_option("--out", calibrate.out_dir, "The calibration's directory")
+        ->required();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -202,7 +222,8 @@ int run_command_line(int argc, char** argv) {
         return exit_bad_input;
     }
 
-    for (const CLI::App* command : {bridging_command, analyse_command, sweep_command}) {
+    for (const CLI::App* command :
+         {bridging_command, analyse_command, sweep_command, calibrate_command}) {
         if (command->parsed()) {
             if (const auto option = run_option_given(run_options)) {
                 report_error(fmt::format("{}: an option of a case run, not of `ecc_engine {}` "
@@ -256,6 +277,17 @@ int run_command_line(int argc, char** argv) {
                 sweep.threads = sweep_threads;
             }
             return run_sweep_command(sweep);
+        });
+    }
+    if (calibrate_command->parsed()) {
+        return reporting_errors([&] {
+            if (calibrate_jobs_option->count() > 0) {
+                calibrate.jobs = calibrate_jobs;
+            }
+            if (calibrate_threads_option->count() > 0) {
+                calibrate.threads = calibrate_threads;
+            }
+            return run_calibrate_command(calibrate);
         });
     }
     if (list) {

@@ -7,14 +7,13 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "app/output_directory.hpp"
 #include "app/run_driver.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "io/checkpoint.hpp"
 #include "io/plots.hpp"
 #include "run/interruption.hpp"
 #include "sweep/ranks.hpp"
+#include "sweep/run_job.hpp"
 #include "sweep/run_pool.hpp"
 #include "sweep/sweep_plan.hpp"
 #include "sweep/sweep_table.hpp"
@@ -94,38 +93,6 @@ Layout layout(const SweepOptions& options, int cores, std::size_t runs) {
     return l;
 }
 
-bool finished(const sweep::Row& row) {
-    return row.status == "ok" || row.status.starts_with("stopped");
-}
-
-// The child's command line for `point`: a fresh run, or the continuation of an interrupted one.
-sweep::Job job_for(const SweepOptions& options, const sweep::Point& point, const fs::path& dir,
-                   int threads) {
-    sweep::Job job;
-    job.log = dir / "run.log";
-    if (fs::exists(dir / checkpoint_file_name) && fs::exists(dir / "config.toml")) {
-        job.arguments = {"--restart", dir.string()};
-    } else {
-        job.arguments = {"--case", options.case_name};
-        if (options.config_file) {
-            job.arguments.insert(job.arguments.end(),
-                                 {"--config", fs::absolute(*options.config_file).string()});
-        }
-        for (const std::string& assignment : options.assignments) {
-            job.arguments.insert(job.arguments.end(), {"--set", assignment});
-        }
-        for (const std::string& assignment : point.assignments()) {
-            job.arguments.insert(job.arguments.end(), {"--set", assignment});
-        }
-        job.arguments.insert(job.arguments.end(), {"--out", dir.string()});
-        if (holds_run(dir)) { // an attempt that ended before its first checkpoint
-            job.arguments.push_back("--overwrite");
-        }
-    }
-    job.arguments.insert(job.arguments.end(), {"--threads", std::to_string(threads)});
-    return job;
-}
-
 std::string progress_line(const std::vector<sweep::Job>& jobs,
                           const std::vector<std::string>& names,
                           const std::vector<std::size_t>& running, std::size_t done,
@@ -168,7 +135,7 @@ int run_sweep_command(const SweepOptions& options) {
         std::size_t skipped = 0;
         for (const std::size_t p : mine) {
             const fs::path dir = options.out_dir / points[p].name;
-            if (finished(sweep::read_row(points[p], dir, std::nullopt))) {
+            if (sweep::run_has_ended(dir)) {
                 ++skipped;
                 continue;
             }
@@ -178,8 +145,11 @@ int run_sweep_command(const SweepOptions& options) {
         }
         const Layout l = layout(options, ranks.cores(), job_points.size());
         for (const std::size_t p : job_points) {
-            jobs.push_back(
-                job_for(options, points[p], options.out_dir / points[p].name, l.threads));
+            std::vector<std::string> assignments = options.assignments;
+            const auto values = points[p].assignments();
+            assignments.insert(assignments.end(), values.begin(), values.end());
+            jobs.push_back(sweep::job_for({options.case_name, options.config_file, assignments,
+                                           options.out_dir / points[p].name, l.threads}));
         }
         spdlog::info("sweep {}: {} runs{}, {} to run ({} at a time, {} threads each){}",
                      options.case_name, mine.size(),

@@ -1,4 +1,5 @@
 #include "config/config.hpp"
+#include "config/toml_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -163,20 +164,6 @@ std::string printable(std::string_view text) {
     return out;
 }
 
-toml::table parse_toml(const std::filesystem::path& file) {
-    try {
-        return toml::parse_file(file.string());
-    } catch (const toml::parse_error& e) {
-        const auto line = e.source().begin.line;
-        if (line == 0) { // toml++ reports unreadable files without a position
-            throw InputError(
-                fmt::format("{}: cannot read config file: {}", file.string(), e.description()));
-        }
-        throw InputError(fmt::format("{}:{}: malformed TOML: {}", file.string(), line,
-                                     printable(e.description())));
-    }
-}
-
 std::string format_value(const Value& v) {
     return std::visit(
         [](const auto& x) -> std::string {
@@ -203,6 +190,20 @@ std::string format_value(const Value& v) {
 
 } // namespace
 
+toml::table parse_toml_file(const std::filesystem::path& file) {
+    try {
+        return toml::parse_file(file.string());
+    } catch (const toml::parse_error& e) {
+        const auto line = e.source().begin.line;
+        if (line == 0) { // toml++ reports unreadable files without a position
+            throw InputError(
+                fmt::format("{}: cannot read config file: {}", file.string(), e.description()));
+        }
+        throw InputError(fmt::format("{}:{}: malformed TOML: {}", file.string(), line,
+                                     printable(e.description())));
+    }
+}
+
 Config::Config(std::string case_name, ParameterSchema schema)
     : case_name_(std::move(case_name)), schema_(std::move(schema)) {
     for (const auto& spec : schema_.specs()) {
@@ -218,7 +219,7 @@ void Config::set(const ParameterSpec& spec, Value v, const std::string& where) {
 }
 
 void Config::apply_file(const std::filesystem::path& file) {
-    const toml::table root = parse_toml(file);
+    const toml::table root = parse_toml_file(file);
     const auto where = [&](const toml::node& n) {
         return fmt::format("{}:{}", file.string(), n.source().begin.line);
     };
@@ -375,7 +376,7 @@ std::string Config::to_toml() const {
 }
 
 std::optional<std::string> Config::case_name_in_file(const std::filesystem::path& file) {
-    const toml::table root = parse_toml(file);
+    const toml::table root = parse_toml_file(file);
     if (const auto* node = root.get("case")) {
         if (const auto* name = node->as_string()) {
             return name->get();
