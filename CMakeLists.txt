@@ -41,9 +41,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # Optional: `ecc_engine sweep` under mpirun (OpenMPI, Debian's libopenmpi-dev). Without it
-# the sweep runs on one machine. The engine calls MPI's C API: no C++ bindings.
-set(MPI_CXX_SKIP_MPICXX ON)
-find_package(MPI COMPONENTS CXX)
+# the sweep runs on one machine. The engine calls MPI's C API: no C++ bindings. The
+# sanitizer presets leave it out (their test programs never start MPI).
+option(ECC_MPI "Build the sweep's MPI ranks when MPI is found" ON)
+if(ECC_MPI)
+    set(MPI_CXX_SKIP_MPICXX ON)
+    find_package(MPI COMPONENTS CXX)
+endif()
 
 add_library(ecc_options INTERFACE)
 target_compile_options(ecc_options INTERFACE -Wall -Wextra -Wpedantic)

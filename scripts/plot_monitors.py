@@ -8,11 +8,10 @@ a convenience.
 
 Usage: plot_monitors.py RUN_DIR
 """
-import math
 import sys
 from pathlib import Path
 
-from plot_support import plt, read_columns, save_png
+from plot_support import panel_grid, read_columns, save_png
 
 # dt_limit's codes (docs/user-guide.md: monitors.csv)
 DT_LIMITS = {0: "acceleration", 1: "acoustic", 2: "viscous", 3: "fibre link", 4: "velocity",
@@ -27,11 +26,8 @@ def main():
     time = columns.pop("time_s")
     columns.pop("step", None)
     names = list(columns)
-    across = 3
-    down = max(1, math.ceil(len(names) / across))
-    fig, axes = plt.subplots(down, across, figsize=(4.2 * across, 2.6 * down),
-                             layout="constrained", squeeze=False)
-    for i, (ax, name) in enumerate(zip(axes.flat, names)):
+    fig, axes, lowest = panel_grid(len(names), 2.6)
+    for i, (ax, name) in enumerate(zip(axes, names)):
         if name == "dt_limit":
             ax.step(time, columns[name], where="post", color="tab:blue")
             ax.set_yticks(list(DT_LIMITS), list(DT_LIMITS.values()))
@@ -39,10 +35,8 @@ def main():
             ax.plot(time, columns[name], color="tab:blue")
         ax.set_title(name, fontsize="medium")
         ax.grid(alpha=0.3)
-        if i + across >= len(names):  # the lowest panel of its column
+        if lowest(i):
             ax.set_xlabel("simulated time (s)")
-    for ax in axes.flat[len(names):]:
-        ax.set_visible(False)
     fig.suptitle(f"{run.resolve().name}: monitors")
     save_png(fig, run / "monitors.png", dpi=100)
 

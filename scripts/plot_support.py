@@ -1,5 +1,5 @@
-"""What the plot scripts (plot_monitors.py, plot_sections.py, plot_bridging.py) share:
-matplotlib without a display, a CSV read as columns, a PNG written whole."""
+"""What the plot scripts (monitors, sections, bridging, sweep, calibration) share:
+matplotlib without a display, a CSV read as columns, a grid of panels, a PNG written whole."""
 import csv
 import math
 import os
@@ -23,6 +23,18 @@ def read_columns(path):
             for name, value in zip(names, row):
                 columns[name].append(float(value) if value else math.nan)
     return columns
+
+
+def panel_grid(count, panel_height, across=3):
+    """A figure of `count` panels, `across` a row: (fig, axes, lowest) with the panels in
+    order, the unused ones hidden, and lowest(i) telling whether panel i is the lowest of
+    its column (the one to carry the x label)."""
+    down = max(1, math.ceil(count / across))
+    fig, grid = plt.subplots(down, across, figsize=(4.2 * across, panel_height * down),
+                             layout="constrained", squeeze=False)
+    for ax in grid.flat[count:]:
+        ax.set_visible(False)
+    return fig, list(grid.flat[:count]), lambda i: i + across >= count
 
 
 def save_png(fig, path, dpi):

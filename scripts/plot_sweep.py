@@ -12,7 +12,7 @@ import math
 import sys
 from pathlib import Path
 
-from plot_support import plt, save_png
+from plot_support import panel_grid, save_png
 
 FIXED = {"run", "status", "wall_time_s"}
 
@@ -43,11 +43,8 @@ def main():
     for row in rows:
         groups.setdefault(row[line_key] if line_key else "", []).append(row)
 
-    across = 3
-    down = max(1, math.ceil(len(indices) / across))
-    fig, axes = plt.subplots(down, across, figsize=(4.2 * across, 2.8 * down),
-                             layout="constrained", squeeze=False)
-    for i, (ax, name) in enumerate(zip(axes.flat, indices)):
+    fig, axes, lowest = panel_grid(len(indices), 2.8)
+    for i, (ax, name) in enumerate(zip(axes, indices)):
         for label, group in groups.items():
             group = sorted(group, key=lambda r: number(r[x_key]) if x_numeric else r[x_key])
             xs = [number(r[x_key]) if x_numeric else r[x_key] for r in group]
@@ -55,12 +52,10 @@ def main():
                     label=f"{line_key} = {label}" if line_key else None)
         ax.set_title(name, fontsize="medium")
         ax.grid(alpha=0.3)
-        if i + across >= len(indices):
+        if lowest(i):
             ax.set_xlabel(x_key)
-    if line_key and indices:
-        axes.flat[0].legend(fontsize="small")
-    for ax in axes.flat[len(indices):]:
-        ax.set_visible(False)
+    if line_key and axes:
+        axes[0].legend(fontsize="small")
     fig.suptitle(f"{sweep.resolve().name}: {len(rows)} runs ok")
     save_png(fig, sweep / "sweep.png", dpi=100)
 

@@ -1,6 +1,7 @@
 #include "app/calibrate_command.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -75,36 +76,27 @@ void check_plan(const CalibrationPlan& plan) {
             }
         }
     }
-    const auto level = spdlog::get_level();
-    spdlog::set_level(spdlog::level::warn);
-    try {
-        for (const CalibrationMeasurement& m : plan.measurements) {
-            for (const auto& level_set : plan.levels) {
-                for (const bool upper : {false, true}) {
-                    RunRequest request;
-                    request.case_name = m.case_name;
-                    request.assignments = m.assignments;
-                    request.assignments.insert(request.assignments.end(), level_set.begin(),
-                                               level_set.end());
-                    for (const CalibrationParameter& p : plan.parameters) {
-                        request.assignments.push_back(p.key + "=" +
-                                                      number_text(upper ? p.upper : p.lower));
-                    }
-                    request.check_only = true;
-                    try {
-                        run_case(request);
-                    } catch (const InputError& e) {
-                        throw InputError(fmt::format("{}: [measurement] at the {} bounds: {}",
-                                                     m.where, upper ? "upper" : "lower", e.what()));
-                    }
+    for (const CalibrationMeasurement& m : plan.measurements) {
+        for (const auto& level_set : plan.levels) {
+            for (const bool upper : {false, true}) {
+                RunRequest request;
+                request.case_name = m.case_name;
+                request.assignments = m.assignments;
+                request.assignments.insert(request.assignments.end(), level_set.begin(),
+                                           level_set.end());
+                for (const CalibrationParameter& p : plan.parameters) {
+                    request.assignments.push_back(p.key + "=" +
+                                                  number_text(upper ? p.upper : p.lower));
+                }
+                try {
+                    check_run(request);
+                } catch (const InputError& e) {
+                    throw InputError(fmt::format("{}: [measurement] at the {} bounds: {}", m.where,
+                                                 upper ? "upper" : "lower", e.what()));
                 }
             }
         }
-    } catch (...) {
-        spdlog::set_level(level);
-        throw;
     }
-    spdlog::set_level(level);
 }
 
 // Runs the measurements' cases at parameter vectors and reads their indices. Each run is
@@ -128,7 +120,9 @@ public:
         }
         std::vector<std::size_t> to_run;
         for (std::size_t i = 0; i < runs.size(); ++i) {
-            if (!sweep::run_has_ended(runs[i].dir)) {
+            const auto same_run = [&](std::size_t j) { return runs[j].dir == runs[i].dir; };
+            if (!sweep::run_has_ended(runs[i].dir) &&
+                std::none_of(to_run.begin(), to_run.end(), same_run)) { // a point given twice
                 to_run.push_back(i);
             }
         }
@@ -137,12 +131,7 @@ public:
         const int threads = options_.threads.value_or(std::max(1, cores_ / jobs));
         std::vector<sweep::Job> job_list;
         for (const std::size_t i : to_run) {
-            std::error_code ec;
-            fs::create_directories(runs[i].dir, ec);
-            if (ec) {
-                throw OutputError(fmt::format("--out: cannot create '{}': {}", runs[i].dir.string(),
-                                              ec.message()));
-            }
+            sweep::create_run_directory(runs[i].dir);
             job_list.push_back(
                 sweep::job_for({plan_.measurements[runs[i].measurement].case_name, std::nullopt,
                                 assignments(level, runs[i].measurement, points[runs[i].point]),
@@ -152,9 +141,16 @@ public:
             spdlog::info("calibrate: level {}: {} runs ({} at a time, {} threads each)", level,
                          job_list.size(), jobs, threads);
         }
-        const auto outcomes =
-            sweep::run_jobs(sweep::this_program(), job_list, jobs, std::chrono::seconds(30),
-                            [](const std::vector<std::size_t>&, std::size_t) {});
+        const auto start = std::chrono::steady_clock::now();
+        const std::string label = fmt::format("calibrate, level {}", level);
+        const auto outcomes = sweep::run_jobs(
+            sweep::this_program(), job_list, jobs, std::chrono::seconds(10),
+            [&](const std::vector<std::size_t>& running, std::size_t finished) {
+                const std::chrono::duration<double> elapsed =
+                    std::chrono::steady_clock::now() - start;
+                spdlog::info("{}", sweep::progress_line(label, job_list, running, finished, 0,
+                                                        elapsed.count()));
+            });
         if (interruption_requested()) {
             throw Interrupted{};
         }

@@ -135,6 +135,19 @@ std::filesystem::path default_run_directory(const std::string& case_name) {
     return dir;
 }
 
+void check_run(RunRequest request) {
+    request.check_only = true;
+    const auto level = spdlog::get_level();
+    spdlog::set_level(spdlog::level::warn); // not the "checked" line of every point
+    try {
+        run_case(request);
+    } catch (...) {
+        spdlog::set_level(level);
+        throw;
+    }
+    spdlog::set_level(level);
+}
+
 int run_case(const RunRequest& original) {
     const bool restart = original.restart_dir.has_value();
     const RunRequest request = restart ? restart_request(original) : original;

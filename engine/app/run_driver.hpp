@@ -29,6 +29,10 @@ struct RunRequest {
 // report (the caller owns the one-line message format).
 int run_case(const RunRequest& request);
 
+// Checks a run's inputs and scene as --check does, before a sweep or a calibration writes
+// anything: throws InputError as run_case would; logs only warnings.
+void check_run(RunRequest request);
+
 // The run directory when --out is not given: runs/<case>-<UTC timestamp>/.
 std::filesystem::path default_run_directory(const std::string& case_name);
 

@@ -40,35 +40,18 @@ std::vector<sweep::Point> sweep_points(const SweepOptions& options) {
 
 // Every point's inputs and scene, checked as `--check` does, before anything is written.
 void check_points(const SweepOptions& options, const std::vector<sweep::Point>& points) {
-    const auto level = spdlog::get_level();
-    spdlog::set_level(spdlog::level::warn); // not a "checked" line a point
-    try {
-        for (const sweep::Point& point : points) {
-            RunRequest request;
-            request.case_name = options.case_name;
-            request.config_file = options.config_file;
-            request.assignments = options.assignments;
-            const auto values = point.assignments();
-            request.assignments.insert(request.assignments.end(), values.begin(), values.end());
-            request.check_only = true;
-            try {
-                run_case(request);
-            } catch (const InputError& e) {
-                throw InputError(fmt::format("sweep point {}: {}", point.name, e.what()));
-            }
+    for (const sweep::Point& point : points) {
+        RunRequest request;
+        request.case_name = options.case_name;
+        request.config_file = options.config_file;
+        request.assignments = options.assignments;
+        const auto values = point.assignments();
+        request.assignments.insert(request.assignments.end(), values.begin(), values.end());
+        try {
+            check_run(request);
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("sweep point {}: {}", point.name, e.what()));
         }
-    } catch (...) {
-        spdlog::set_level(level);
-        throw;
-    }
-    spdlog::set_level(level);
-}
-
-void create_run_directory(const fs::path& dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) {
-        throw OutputError(fmt::format("--out: cannot create '{}': {}", dir.string(), ec.message()));
     }
 }
 
@@ -93,26 +76,6 @@ Layout layout(const SweepOptions& options, int cores, std::size_t runs) {
     return l;
 }
 
-std::string progress_line(const std::vector<sweep::Job>& jobs,
-                          const std::vector<std::string>& names,
-                          const std::vector<std::size_t>& running, std::size_t done,
-                          std::size_t skipped, std::size_t total, double elapsed_s) {
-    std::string line = fmt::format("sweep: {}/{} runs done", skipped + done, total);
-    double fractions = 0;
-    for (std::size_t i = 0; i < running.size(); ++i) {
-        const double f = sweep::reported_progress(jobs[running[i]].log);
-        fractions += f;
-        line +=
-            fmt::format("{} {} {:.0f} %", i == 0 ? "; running" : ",", names[running[i]], 100 * f);
-    }
-    const double rate = (static_cast<double>(done) + fractions) / elapsed_s;
-    const double left = static_cast<double>(jobs.size() - done) - fractions;
-    if (rate > 0) {
-        line += fmt::format("; ETA {:.0f} s", left / rate);
-    }
-    return line;
-}
-
 } // namespace
 
 int run_sweep_command(const SweepOptions& options) {
@@ -131,7 +94,6 @@ int run_sweep_command(const SweepOptions& options) {
     try {
         std::vector<sweep::Job> jobs;
         std::vector<std::size_t> job_points;
-        std::vector<std::string> names;
         std::size_t skipped = 0;
         for (const std::size_t p : mine) {
             const fs::path dir = options.out_dir / points[p].name;
@@ -139,9 +101,8 @@ int run_sweep_command(const SweepOptions& options) {
                 ++skipped;
                 continue;
             }
-            create_run_directory(dir);
+            sweep::create_run_directory(dir);
             job_points.push_back(p);
-            names.push_back(points[p].name);
         }
         const Layout l = layout(options, ranks.cores(), job_points.size());
         for (const std::size_t p : job_points) {
@@ -158,17 +119,19 @@ int run_sweep_command(const SweepOptions& options) {
                      jobs.size(), l.jobs, l.threads,
                      skipped > 0 ? fmt::format(", {} ended already", skipped) : std::string());
 
+        const std::string label =
+            ranks.size() > 1 ? fmt::format("sweep, rank {}", ranks.rank()) : std::string("sweep");
         clear_interruption();
         const InterruptionHandlers interruption_handlers;
         const auto start = std::chrono::steady_clock::now();
-        const auto outcomes = sweep::run_jobs(
-            sweep::this_program(), jobs, l.jobs, std::chrono::seconds(5),
-            [&](const std::vector<std::size_t>& running, std::size_t done) {
-                const std::chrono::duration<double> elapsed =
-                    std::chrono::steady_clock::now() - start;
-                spdlog::info("{}", progress_line(jobs, names, running, done, skipped, mine.size(),
-                                                 elapsed.count()));
-            });
+        const auto outcomes =
+            sweep::run_jobs(sweep::this_program(), jobs, l.jobs, std::chrono::seconds(5),
+                            [&](const std::vector<std::size_t>& running, std::size_t done) {
+                                const std::chrono::duration<double> elapsed =
+                                    std::chrono::steady_clock::now() - start;
+                                spdlog::info("{}", sweep::progress_line(label, jobs, running, done,
+                                                                        skipped, elapsed.count()));
+                            });
         // Interrupted: a run was not started, or stopped at the signal (a signal after the
         // last run ended leaves a complete table).
         interrupted = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& outcome) {
@@ -198,7 +161,7 @@ int run_sweep_command(const SweepOptions& options) {
         if (failure) {
             std::rethrow_exception(failure);
         }
-        return exit_internal; // another rank said why
+        return exit_output; // another rank said why (a directory, a child that would not start)
     }
     interrupted = ranks.any(interrupted);
 

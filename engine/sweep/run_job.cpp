@@ -2,8 +2,10 @@
 
 #include <fstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/error.hpp"
 #include "io/checkpoint.hpp"
 
 namespace ecc::sweep {
@@ -33,6 +35,14 @@ Job job_for(const RunSpec& spec) {
     }
     job.arguments.insert(job.arguments.end(), {"--threads", std::to_string(spec.threads)});
     return job;
+}
+
+void create_run_directory(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+        throw OutputError(fmt::format("--out: cannot create '{}': {}", dir.string(), ec.message()));
+    }
 }
 
 bool run_has_ended(const fs::path& dir) {

@@ -23,6 +23,9 @@ struct RunSpec {
 // child's stdout and stderr go to DIR/run.log.
 Job job_for(const RunSpec& spec);
 
+// Creates a run's directory (and its parents); throws OutputError naming it.
+void create_run_directory(const std::filesystem::path& dir);
+
 // Whether the run in `dir` has ended for good: its summary says "ok", or "stopped: ..."
 // (unstable: a rerun would stop again).
 bool run_has_ended(const std::filesystem::path& dir);

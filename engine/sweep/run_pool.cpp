@@ -151,4 +151,25 @@ double reported_progress(const std::filesystem::path& log) {
     return std::min(1.0, t / t_end);
 }
 
+std::string progress_line(std::string_view label, const std::vector<Job>& jobs,
+                          const std::vector<std::size_t>& running, std::size_t finished,
+                          std::size_t ended_before, double elapsed_s) {
+    std::string line = fmt::format("{}: {}/{} runs done", label, ended_before + finished,
+                                   ended_before + jobs.size());
+    double fractions = 0;
+    for (std::size_t i = 0; i < running.size(); ++i) {
+        const Job& job = jobs[running[i]];
+        const double f = reported_progress(job.log);
+        fractions += f;
+        line += fmt::format("{} {} {:.0f} %", i == 0 ? "; running" : ",",
+                            job.log.parent_path().filename().string(), 100 * f);
+    }
+    const double rate = (static_cast<double>(finished) + fractions) / elapsed_s;
+    const double left = static_cast<double>(jobs.size() - finished) - fractions;
+    if (rate > 0) {
+        line += fmt::format("; ETA {:.0f} s", left / rate);
+    }
+    return line;
+}
+
 } // namespace ecc::sweep

@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ecc::sweep {
@@ -40,5 +41,12 @@ run_jobs(const std::filesystem::path& program, const std::vector<Job>& jobs, int
 // The simulated fraction a flow run's log last reported ("t = 1.2 / 12.5 s": 0.096), or
 // 0 when it has reported none yet.
 double reported_progress(const std::filesystem::path& log);
+
+// The progress line of a pool's report: "<label>: 3/8 runs done; running 004-tau_B=120 43 %;
+// ETA 40 s". A job is named by its log's directory; `ended_before`: runs that had ended
+// before these jobs (counted as done); the ETA takes the pace of the jobs so far.
+std::string progress_line(std::string_view label, const std::vector<Job>& jobs,
+                          const std::vector<std::size_t>& running, std::size_t finished,
+                          std::size_t ended_before, double elapsed_s);
 
 } // namespace ecc::sweep
