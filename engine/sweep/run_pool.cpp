@@ -1,5 +1,6 @@
 #include "sweep/run_pool.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -25,8 +26,18 @@ namespace {
 struct Running {
     std::size_t job;
     pid_t pid;
-    std::chrono::steady_clock::time_point start;
 };
+
+// Hands each running child one SIGINT (it checkpoints and exits) and waits for them.
+void interrupt_and_wait(const std::vector<Running>& running) {
+    for (const Running& r : running) {
+        ::kill(-r.pid, SIGINT);
+    }
+    for (const Running& r : running) {
+        while (::waitpid(r.pid, nullptr, 0) == -1 && errno == EINTR) {
+        }
+    }
+}
 
 pid_t start_child(const std::filesystem::path& program, const Job& job) {
     const int log = ::open(job.log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
@@ -94,8 +105,12 @@ run_jobs(const std::filesystem::path& program, const std::vector<Job>& jobs, int
         }
         while (!interrupting && next < jobs.size() &&
                static_cast<int>(running.size()) < concurrency) {
-            running.push_back(
-                {next, start_child(program, jobs[next]), std::chrono::steady_clock::now()});
+            try {
+                running.push_back({next, start_child(program, jobs[next])});
+            } catch (...) { // no child left behind, each resumable
+                interrupt_and_wait(running);
+                throw;
+            }
             ++next;
         }
         if (interrupting && next < jobs.size()) {
@@ -105,9 +120,7 @@ run_jobs(const std::filesystem::path& program, const std::vector<Job>& jobs, int
             int status = 0;
             const pid_t done = ::waitpid(r->pid, &status, WNOHANG);
             if (done == r->pid) {
-                const std::chrono::duration<double> wall =
-                    std::chrono::steady_clock::now() - r->start;
-                outcomes[r->job] = JobOutcome{exit_status_of(status), wall.count()};
+                outcomes[r->job] = JobOutcome{exit_status_of(status)};
                 r = running.erase(r);
                 ++finished;
             } else {

@@ -21,18 +21,17 @@ struct Job {
 
 struct JobOutcome {
     int exit_status = 0; // the child's exit status, or 128 + the signal that ended it
-    double wall_time_s = 0;
 };
 
 // This program's executable (/proc/self/exe).
 std::filesystem::path this_program();
 
 // Runs `jobs` with `program`, `concurrency` at a time, in order. Every `report_interval`
-// calls `report(running, finished)` with the indices of the running jobs. Once an interruption is
-// asked for (run/interruption.hpp), it starts no more jobs, hands each running one a
-// SIGINT and waits for them. `report`'s second argument: the jobs finished so far. A job that was
-// not started has no outcome. Throws OutputError when a log cannot be opened or a child cannot be
-// started.
+// it calls `report(running, finished)`: the indices of the running jobs, and how many have
+// finished. Once an interruption is asked for (run/interruption.hpp), it starts no more
+// jobs, hands each running one a SIGINT and waits for them. A job that was not started has
+// no outcome. Throws OutputError when a log cannot be opened or a child cannot be started
+// (after interrupting the running ones).
 std::vector<std::optional<JobOutcome>>
 run_jobs(const std::filesystem::path& program, const std::vector<Job>& jobs, int concurrency,
          std::chrono::milliseconds report_interval,
