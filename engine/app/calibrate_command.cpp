@@ -126,9 +126,8 @@ public:
                 to_run.push_back(i);
             }
         }
-        const int jobs =
-            options_.jobs.value_or(std::max(1, std::min(cores_, static_cast<int>(to_run.size()))));
-        const int threads = options_.threads.value_or(std::max(1, cores_ / jobs));
+        const auto [jobs, threads] =
+            sweep::choose_layout(options_.jobs, options_.threads, cores_, to_run.size());
         std::vector<sweep::Job> job_list;
         for (const std::size_t i : to_run) {
             sweep::create_run_directory(runs[i].dir);
@@ -437,9 +436,7 @@ nlohmann::json to_json(const CalibrationPlan& plan, const std::vector<LevelFit>&
 int run_calibrate_command(const CalibrateOptions& options) {
     const CalibrationPlan plan = read_calibration_file(options.file);
     check_plan(plan);
-    const int cores = options.jobs && options.threads
-                          ? *options.jobs * *options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const bool root = plan.parameters.size() == 1 && plan.measurements.size() == 1;
     const std::string method = root ? "bracketed root" : "bounded Levenberg-Marquardt";
     spdlog::info("calibrate {}: {} parameter(s), {} measurement(s), {} level(s), {}",
@@ -457,7 +454,10 @@ int run_calibrate_command(const CalibrateOptions& options) {
             const std::optional<LevelFit> coarser =
                 fits.empty() ? std::nullopt : std::optional<LevelFit>(fits.back());
             fits.push_back(
-                root ? fit_root(evaluator, plan, level, coarser, options.jobs.value_or(cores))
+                root ? fit_root(evaluator, plan, level, coarser,
+                                sweep::choose_layout(options.jobs, options.threads, cores,
+                                                     std::numeric_limits<std::size_t>::max())
+                                    .jobs)
                      : fit_least_squares(evaluator, plan, level, coarser));
             spdlog::info("calibrate: level {}: {} ({})", level,
                          evaluator.parameters_json(fits.back().p).dump(), fits.back().stop);

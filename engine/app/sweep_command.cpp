@@ -55,27 +55,6 @@ void check_points(const SweepOptions& options, const std::vector<sweep::Point>& 
     }
 }
 
-struct Layout {
-    int jobs = 1;
-    int threads = 1;
-};
-
-// calibration.md: "default: jobs x threads = the cores" (of this rank's share).
-Layout layout(const SweepOptions& options, int cores, std::size_t runs) {
-    Layout l;
-    if (options.jobs && options.threads) {
-        l = {*options.jobs, *options.threads};
-    } else if (options.jobs) {
-        l = {*options.jobs, std::max(1, cores / *options.jobs)};
-    } else if (options.threads) {
-        l = {std::max(1, cores / *options.threads), *options.threads};
-    } else {
-        l.jobs = std::max(1, std::min(cores, static_cast<int>(runs)));
-        l.threads = std::max(1, cores / l.jobs);
-    }
-    return l;
-}
-
 } // namespace
 
 int run_sweep_command(const SweepOptions& options) {
@@ -104,7 +83,8 @@ int run_sweep_command(const SweepOptions& options) {
             sweep::create_run_directory(dir);
             job_points.push_back(p);
         }
-        const Layout l = layout(options, ranks.cores(), job_points.size());
+        const sweep::Layout l =
+            sweep::choose_layout(options.jobs, options.threads, ranks.cores(), job_points.size());
         for (const std::size_t p : job_points) {
             std::vector<std::string> assignments = options.assignments;
             const auto values = points[p].assignments();

@@ -1,12 +1,11 @@
 #include "sweep/run_job.hpp"
 
-#include <fstream>
-
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
+#include "sweep/sweep_table.hpp"
 
 namespace ecc::sweep {
 
@@ -46,15 +45,11 @@ void create_run_directory(const fs::path& dir) {
 }
 
 bool run_has_ended(const fs::path& dir) {
-    std::ifstream in(dir / "summary.json");
-    if (!in) {
+    const auto summary = read_summary(dir);
+    if (!summary || !summary->contains("status") || !(*summary)["status"].is_string()) {
         return false;
     }
-    const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-    if (!summary.is_object() || !summary.contains("status") || !summary["status"].is_string()) {
-        return false;
-    }
-    const std::string status = summary["status"];
+    const std::string status = (*summary)["status"];
     return status == "ok" || status.starts_with("stopped");
 }
 

@@ -83,6 +83,21 @@ int exit_status_of(int wait_status) {
 
 } // namespace
 
+Layout choose_layout(std::optional<int> jobs, std::optional<int> threads, int cores,
+                     std::size_t runs) {
+    if (jobs && threads) {
+        return {*jobs, *threads};
+    }
+    if (jobs) {
+        return {*jobs, std::max(1, cores / *jobs)};
+    }
+    if (threads) {
+        return {std::max(1, cores / *threads), *threads};
+    }
+    const int n = std::max(1, std::min(cores, static_cast<int>(std::min<std::size_t>(runs, 1024))));
+    return {n, std::max(1, cores / n)};
+}
+
 std::filesystem::path this_program() {
     return std::filesystem::read_symlink("/proc/self/exe");
 }

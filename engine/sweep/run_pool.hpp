@@ -23,6 +23,16 @@ struct JobOutcome {
     int exit_status = 0; // the child's exit status, or 128 + the signal that ended it
 };
 
+// How many runs at once and threads each (calibration.md: "default: jobs x threads = the
+// cores"). Given both, they stand; given one, the other fills the cores; given neither, as
+// many jobs as runs, up to the cores.
+struct Layout {
+    int jobs = 1;
+    int threads = 1;
+};
+Layout choose_layout(std::optional<int> jobs, std::optional<int> threads, int cores,
+                     std::size_t runs);
+
 // This program's executable (/proc/self/exe).
 std::filesystem::path this_program();
 

@@ -30,20 +30,20 @@ std::string number_cell(const std::optional<double>& value) {
     return value ? fmt::format("{}", *value) : std::string(); // shortest round trip
 }
 
-std::optional<nlohmann::json> read_summary(const std::filesystem::path& file) {
-    std::ifstream in(file);
+std::optional<double> json_number(const nlohmann::json& j) {
+    return j.is_number() ? std::optional<double>(j.get<double>()) : std::nullopt;
+}
+
+} // namespace
+
+std::optional<nlohmann::json> read_summary(const std::filesystem::path& run_dir) {
+    std::ifstream in(run_dir / "summary.json");
     if (!in) {
         return std::nullopt;
     }
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
     return j.is_object() ? std::optional<nlohmann::json>(j) : std::nullopt;
 }
-
-std::optional<double> json_number(const nlohmann::json& j) {
-    return j.is_number() ? std::optional<double>(j.get<double>()) : std::nullopt;
-}
-
-} // namespace
 
 Row read_row(const Point& point, const std::filesystem::path& run_dir,
              std::optional<int> exit_status) {
@@ -57,7 +57,7 @@ Row read_row(const Point& point, const std::filesystem::path& run_dir,
         row.status = fmt::format("failed (exit {}): see run.log", *exit_status);
         return row;
     }
-    const auto summary = read_summary(run_dir / "summary.json");
+    const auto summary = read_summary(run_dir);
     if (!summary) {
         return row;
     }

@@ -21,6 +21,9 @@ struct Row {
     std::optional<double> wall_time_s;                    // the run's, restarts included
 };
 
+// A run directory's summary.json, if it holds a readable JSON object.
+std::optional<nlohmann::json> read_summary(const std::filesystem::path& run_dir);
+
 // The row of `point`, whose run directory is `run_dir`. `exit_status`: the run's child's, if
 // it ran in this sweep; a status other than 0 (ok), 3 (stopped) or 130 (interrupted) means
 // its summary, if any, is not this run's.
