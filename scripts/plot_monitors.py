@@ -4,7 +4,7 @@
 Reads RUN_DIR/monitors.csv and writes RUN_DIR/monitors.png: one panel per monitor column
 against the simulated time (`time_s`; `step` is left out, it is the time axis again). The
 engine runs this when a flow run ends, whatever its status; the CSV is the record, the PNG
-a convenience.
+a convenience (it runs this through plot_run.py).
 
 Usage: plot_monitors.py RUN_DIR
 """
@@ -18,10 +18,8 @@ DT_LIMITS = {0: "acceleration", 1: "acoustic", 2: "viscous", 3: "fibre link", 4:
              5: "dt_max", 6: "moving part"}
 
 
-def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: plot_monitors.py RUN_DIR")
-    run = Path(sys.argv[1])
+def plot_monitors(run):
+    """RUN_DIR/monitors.png from RUN_DIR/monitors.csv."""
     columns = read_columns(run / "monitors.csv")
     time = columns.pop("time_s")
     columns.pop("step", None)
@@ -39,6 +37,12 @@ def main():
             ax.set_xlabel("simulated time (s)")
     fig.suptitle(f"{run.resolve().name}: monitors")
     save_png(fig, run / "monitors.png", dpi=100)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_monitors.py RUN_DIR")
+    plot_monitors(Path(sys.argv[1]))
 
 
 if __name__ == "__main__":

@@ -13,9 +13,10 @@ namespace ecc {
 namespace {
 
 // What a run writes into its directory (docs/user-guide.md, "Outputs").
-constexpr std::array<std::string_view, 10> run_entries = {
-    "config.toml",  "summary.json", checkpoint_file_name, "snapshots",   "snapshots.pvd",
-    "monitors.csv", "monitors.png", "fibres.csv",         "profile.csv", "analysis"};
+constexpr std::array<std::string_view, 12> run_entries = {
+    "config.toml",   "summary.json", checkpoint_file_name, "snapshots",
+    "snapshots.pvd", "monitors.csv", "monitors.png",       "final.png",
+    "moments.png",   "fibres.csv",   "profile.csv",        "analysis"};
 
 } // namespace
 

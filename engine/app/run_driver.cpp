@@ -222,7 +222,7 @@ int run_case(const RunRequest& original) {
     spdlog::info("case {}: {} in {:.3f} s; summary {}", name, summary.status, summary.wall_time_s,
                  (out / "summary.json").string());
     if (std::filesystem::exists(out / "monitors.csv")) { // flow cases, whatever the status
-        draw_plots("plot_monitors.py", out);             // monitors.png
+        draw_plots("plot_run.py", out);                  // monitors.png, final.png
     }
     if (summary.status == "interrupted") {
         return exit_interrupted;

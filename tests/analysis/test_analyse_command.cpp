@@ -323,6 +323,24 @@ TEST(Plots, AFlowRunDrawsItsMonitors) {
     EXPECT_EQ(c.err.find("plots:"), std::string::npos) << c.err;
     expect_non_empty_png(dir / "run/monitors.png");
     EXPECT_FALSE(std::filesystem::exists(dir / "run/monitors.png.partial"));
+    expect_non_empty_png(dir / "run/final.png");
+}
+
+// The 3D rendering (side view and mid-section) of a run with fibres: the script reads
+// every array of the snapshot and checks its point count, so a reader out of step with
+// io/vtu_writer fails here as a "plots:" warning.
+TEST(Plots, A3DRunWithFibresRendersItsLastSnapshot) {
+    if (!matplotlib_available()) {
+        GTEST_SKIP() << "matplotlib is not importable by /usr/bin/python3";
+    }
+    const test::TempDir dir;
+    const Command c = run_engine(dir, fmt::format("--case slump-mini --set dx=0.008 "
+                                                  "--set t_end=0.004 --set output_interval=0.002 "
+                                                  "--threads 2 --out '{}'",
+                                                  (dir / "run").string()));
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    EXPECT_EQ(c.err.find("plots:"), std::string::npos) << c.err;
+    expect_non_empty_png(dir / "run/final.png");
 }
 
 TEST(Plots, AFailingScriptIsOneWarningAndTheRunGoesOn) {

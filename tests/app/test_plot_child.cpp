@@ -1,6 +1,6 @@
 // A second signal while the final plot is drawn (issue 35): the engine exits at once
-// (128 + SIGINT) and takes its plotting child with it, so that no monitors.png appears
-// after the exit.
+// (128 + SIGINT) and takes its plotting child with it, so that no monitors.png (nor final.png)
+// appears after the exit.
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -49,6 +49,7 @@ TEST(PlotChild, DoesNotOutliveTheEngineAfterADoubleSignal) {
     EXPECT_NE(::kill(child, 0), 0) << "plotting child " << child << " outlived the engine";
     std::this_thread::sleep_for(std::chrono::seconds(2));
     EXPECT_FALSE(fs::exists(out / "monitors.png"));
+    EXPECT_FALSE(fs::exists(out / "final.png"));
     fs::remove_all(dir);
 }
 
