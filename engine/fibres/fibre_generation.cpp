@@ -203,9 +203,9 @@ GeneratedFibres add_fibres(Particles& particles, const FibreParameters& paramete
         const auto fibre = static_cast<std::int32_t>(result.first_fibre_id + f);
         for (int k = 0; k < n; ++k) {
             const Real rho = fill.density(chain[k][D - 1]);
-            const Real mass = parameters.mass == FibreMass::mortar
-                                  ? rho * std::pow(fill.dx, D)
-                                  : fill.reference_density * parameters.fibre_particle_volume(D);
+            const Real mass = parameters.mass == FibreMass::own_volume
+                                  ? fill.reference_density * parameters.fibre_particle_volume(D)
+                                  : rho * std::pow(fill.dx, D);
             const ParticleIndex a = particles.add(Kind::fibre, chain[k], rho, mass, fibre);
             if (k > 0) {
                 particles.links.add(a - 1, a, r0);

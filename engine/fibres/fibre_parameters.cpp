@@ -31,8 +31,10 @@ void add_fibre_parameters(ParameterSchema& s, const FibreDefaults& d) {
         .real("fibre_min_distance_over_dx", d.min_distance_over_dx, "",
               "d_min / dx: least distance of a new fibre particle to any mortar or fibre particle",
               0.0, 1.0)
-        .choice("fibre_mass", d.mass, {"mortar", "own_volume"},
-                "fibre particle mass: a mortar particle's, or rho0 x its share of the fibre volume")
+        .choice("fibre_mass", d.mass, {"mortar", "own_volume", "displaced_mortar"},
+                "fibre particle mass: rho0 x its share of the fibre volume, a mortar particle's "
+                "(added to the fill, model.md), or a mortar particle's in place of the nearest "
+                "one")
         .integer("fibre_max_tries", d.max_tries, "draws allowed for one fibre before giving up", 1,
                  1e9)
         .real("fibre_link_dt_coefficient", d.link_dt_coefficient, "",
@@ -71,6 +73,8 @@ FibreParameters read_fibre_parameters(const Config& c) {
         f.mass = FibreMass::mortar;
     } else if (mass == "own_volume") {
         f.mass = FibreMass::own_volume;
+    } else if (mass == "displaced_mortar") {
+        f.mass = FibreMass::displaced_mortar;
     } else {
         throw std::logic_error("unhandled fibre_mass " + mass); // the schema admits only these
     }

@@ -14,10 +14,14 @@
 
 namespace ecc {
 
-// fibre_mass: `mortar` gives a fibre particle the mass of a mortar particle at its height
-// (rho(z) dx^D, as the lattice fill does; model.md section 5, the default); `own_volume`
-// gives it rho0 times its share of the fibre's volume (fibre_particle_volume()).
-enum class FibreMass { mortar, own_volume };
+// fibre_mass: `own_volume` (the default) gives a fibre particle rho0 times its share of the
+// fibre's volume (fibre_particle_volume()), so the fill holds the test's volume of material
+// (issue 37 item 2; perf/validation/fibre-fill/); `mortar` gives it the mass of a mortar
+// particle at its height (rho(z) dx^D, as the lattice fill does; model.md section 5), added
+// to the fill (14 % more material at V_f = 2 % and 7 particles a fibre); `displaced_mortar`
+// gives it a mortar particle's mass and removes the mortar particle nearest to it
+// (fibres/mortar_displacement.hpp).
+enum class FibreMass { mortar, own_volume, displaced_mortar };
 
 // Defaults a case may change before the keys are declared (2D cases fix their count).
 struct FibreDefaults {
@@ -29,7 +33,7 @@ struct FibreDefaults {
     std::int64_t count = -1;       // -1: round(V_f x mortar particles)
     Real max_inclination_deg = 90; // psi_max [deg]
     Real min_distance_over_dx = 0.25;
-    std::string mass = "mortar";
+    std::string mass = "own_volume";
     std::int64_t max_tries = 10000;
     Real link_dt_coefficient = 0.2;
 };
@@ -51,7 +55,7 @@ struct FibreParameters {
     std::int64_t count = -1;     // the fibre count, or -1 for round(V_f x mortar particles)
     Real max_inclination = 1.5707963267948966; // psi_max [rad] (the key is in degrees)
     Real min_distance_over_dx = 0.25;          // d_min / dx
-    FibreMass mass = FibreMass::mortar;
+    FibreMass mass = FibreMass::own_volume;
     std::int64_t max_tries = 10000; // draws allowed for one fibre before giving up
     Real link_dt_coefficient = 0.2; // the 0.2 of 0.2 sqrt(m r0_f / EA) (model.md section 6)
 

@@ -87,6 +87,40 @@ void Particles::reorder(std::span<const ParticleIndex> order) {
     links.remap(new_index);
 }
 
+void Particles::erase(std::span<const std::uint8_t> removed) {
+    const std::size_t n = size();
+    if (removed.size() != n) {
+        throw std::invalid_argument("Particles::erase: the removal mask has the wrong length");
+    }
+    constexpr auto gone = static_cast<ParticleIndex>(-1);
+    std::vector<ParticleIndex> new_index(n, gone);
+    ParticleIndex kept = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+        if (!removed[a]) {
+            new_index[a] = kept++;
+        }
+    }
+    for (const FibreLink& l : links.all()) {
+        if (new_index[l.i] == gone || new_index[l.j] == gone) {
+            throw std::invalid_argument(
+                "Particles::erase: a fibre link touches a removed particle");
+        }
+    }
+    for_each_field([&](auto& field) {
+        std::size_t to = 0;
+        for (std::size_t a = 0; a < n; ++a) {
+            if (!removed[a]) {
+                field[to++] = field[a];
+            }
+        }
+        field.resize(to);
+    });
+    for (std::size_t a = 0; a < id.size(); ++a) {
+        id[a] = static_cast<ParticleIndex>(a);
+    }
+    links.remap(new_index);
+}
+
 AlignedVector<Real>& Particles::add_real_field(std::string_view name) {
     if (auto* existing = find_real_field(name)) {
         return *existing;

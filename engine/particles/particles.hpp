@@ -40,6 +40,12 @@ public:
     // index order[new] is afterwards at index new. `order` must be a permutation.
     void reorder(std::span<const ParticleIndex> order);
 
+    // Removes the particles whose `removed` entry is non-zero, keeping the others in order
+    // (and their links, remapped). For building a scene: every id becomes the particle's
+    // new index, as if it had been added there. Throws std::invalid_argument when `removed`
+    // has the wrong length or a link touches a removed particle.
+    void erase(std::span<const std::uint8_t> removed);
+
     // A run-time field (sized like the others, zero-filled), reordered and resized with
     // the rest. Returns the existing one if the name is taken. References stay valid.
     AlignedVector<Real>& add_real_field(std::string_view name);

@@ -7,6 +7,7 @@
 
 #include "boundary/dummy_sampling.hpp"
 #include "core/error.hpp"
+#include "fibres/mortar_displacement.hpp"
 #include "scene/lattice_fill.hpp"
 
 namespace ecc {
@@ -73,8 +74,12 @@ FlowScene<D> assemble_flow_scene(const SceneGeometry<D>& geometry, const SolverS
         const Real top = geometry.fill_top, g = s.gravity;
         fill.density = [eos, top, g](Real z) { return eos.hydrostatic_density(top - z, g); };
         fill.seed = seed;
-        if (add_fibres<D>(scene.fluid, *fibres, fill).fibres > 0) {
+        const GeneratedFibres added = add_fibres<D>(scene.fluid, *fibres, fill);
+        if (added.fibres > 0) {
             scene.fibres = *fibres;
+        }
+        if (fibres->mass == FibreMass::displaced_mortar) {
+            displace_nearest_mortar<D>(scene.fluid, added.first_particle, s.dx);
         }
     }
     return scene;

@@ -33,11 +33,16 @@ AnyFlowScene build(const Config& config) {
 
 struct Counts {
     std::uint64_t mortar = 0, fibre_particles = 0, fibres = 0, boundary = 0;
+    double mortar_volume = 0, fibre_volume = 0; // the sums of m / rho [m^D]
 };
 
 template <int D>
 Counts counts_of(const FlowScene<D>& scene) {
     Counts c;
+    for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+        const double volume = scene.fluid.mass[a] / scene.fluid.rho[a];
+        (scene.fluid.kind[a] == Kind::fibre ? c.fibre_volume : c.mortar_volume) += volume;
+    }
     const ParticleCounts p = count_particles(scene.fluid);
     c.mortar = p.mortar;
     c.fibre_particles = p.fibre;
@@ -105,6 +110,11 @@ TEST(CaseScenes, CountsAtDefaultResolutionMatchTheSource) {
         const double expected_fibres =
             source.fibres ? *source.fibres : std::round(0.02 * static_cast<double>(c.mortar));
         EXPECT_NEAR(c.fibres, expected_fibres, 0.05 * expected_fibres) << name;
+        // The fill is the test's fill (issue 37 item 2): the fibre particles carry their
+        // own volume (fibre_mass = own_volume), 0.3 % of the mortar's in 2D (a fibre's
+        // area in the plane) and ~5e-6 in 3D, where at a mortar particle's mass they
+        // would add 14-18 %.
+        EXPECT_LT(c.fibre_volume, 0.01 * c.mortar_volume) << name;
     }
 }
 

@@ -145,7 +145,8 @@ TEST(FibreGeneration, ANonBoxRegionKeepsEveryParticleInside) {
 
 TEST(FibreGeneration, DensityIsTheMortarsAtThatHeightAndMassFollowsTheKey) {
     MortarBox<3> box = mortar_3d();
-    const ecc::FibreParameters mortar_mass = fibre_parameters(3, {"fibre_count=20"});
+    const ecc::FibreParameters mortar_mass =
+        fibre_parameters(3, {"fibre_count=20", "fibre_mass=mortar"});
     ecc::add_fibres<3>(box.particles, mortar_mass, box.fill(5));
     for (std::size_t a = 15000; a < box.particles.size(); ++a) {
         const Real rho = box.density(box.particles.x[2][a]);
@@ -153,8 +154,7 @@ TEST(FibreGeneration, DensityIsTheMortarsAtThatHeightAndMassFollowsTheKey) {
         EXPECT_EQ(box.particles.mass[a], rho * std::pow(0.004, 3)); // the lattice's rho dx^3
     }
     MortarBox<3> other = mortar_3d();
-    const ecc::FibreParameters own =
-        fibre_parameters(3, {"fibre_count=20", "fibre_mass=own_volume"});
+    const ecc::FibreParameters own = fibre_parameters(3, {"fibre_count=20"}); // the default
     ecc::add_fibres<3>(other.particles, own, other.fill(5));
     for (std::size_t a = 15000; a < other.particles.size(); ++a) {
         EXPECT_EQ(other.particles.mass[a], 2065 * own.fibre_particle_volume(3));

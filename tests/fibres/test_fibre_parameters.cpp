@@ -22,7 +22,7 @@ TEST(FibreParameters, DefaultsAreTheModelsFibre) {
     EXPECT_EQ(p.count, -1);
     EXPECT_DOUBLE_EQ(p.max_inclination, std::numbers::pi / 2);
     EXPECT_EQ(p.min_distance_over_dx, 0.25);
-    EXPECT_EQ(p.mass, FibreMass::mortar);
+    EXPECT_EQ(p.mass, FibreMass::own_volume); // the fill holds the test's volume (issue 37)
     EXPECT_EQ(p.link_dt_coefficient, 0.2);
     EXPECT_DOUBLE_EQ(p.rest_length(), 0.002);
     EXPECT_DOUBLE_EQ(p.min_distance(0.004), 0.001);
