@@ -8,10 +8,11 @@ through the middle of the material, walls included). The engine runs this when a
 ends, whatever its status (through plot_run.py); the snapshots are the record, the PNG a
 convenience.
 
-With --moments K it also writes RUN_DIR/moments.png: K snapshots evenly spaced in time,
-first to last, one speed scale (3D: the side views).
+With --moments it also writes RUN_DIR/moments.png: the first snapshot, the one of the
+largest kinetic energy and the last, in one frame and on one speed scale (3D: the side
+views).
 
-Usage: plot_snapshot.py RUN_DIR [--moments K]
+Usage: plot_snapshot.py RUN_DIR [--moments]
 """
 import argparse
 import json
@@ -22,7 +23,7 @@ from matplotlib.cm import ScalarMappable
 from matplotlib.collections import LineCollection
 from matplotlib.colors import Normalize
 
-from plot_support import plt, save_png
+from plot_support import plt, read_columns, save_png
 from vtu_snapshot import read_snapshot, snapshot_times
 
 MORTAR, BOUNDARY = 0, 2  # particles/kind.hpp: Kind
@@ -43,8 +44,13 @@ def marker_area(fig, ax, spacing):
     return max((spacing * points_per_metre) ** 2, 0.05)
 
 
-def fit_limits(ax, xy, spacing):
-    low, high = xy.min(axis=0) - spacing, xy.max(axis=0) + spacing
+def extent(xy, spacing):
+    """(low, high) corners of the points, one spacing beyond them."""
+    return xy.min(axis=0) - spacing, xy.max(axis=0) + spacing
+
+
+def fit_limits(ax, limits):
+    low, high = limits
     ax.set_xlim(low[0], high[0])
     ax.set_ylim(low[1], high[1])
     ax.set_aspect("equal")
@@ -58,20 +64,29 @@ def speed_scale(fig, axes, top_speed):
     return scale
 
 
-def draw_particles(fig, ax, snapshot, axes, spacing, scale, keep=None, walls=True):
+def shown(snapshot, keep, walls):
+    """The particles drawn: `keep` (all when None), without the walls unless `walls`."""
+    kind = snapshot.point_data["type"]
+    keep = np.ones(len(kind), bool) if keep is None else keep
+    return keep if walls else keep & (kind != BOUNDARY)
+
+
+def draw_particles(fig, ax, snapshot, axes, spacing, scale, keep=None, walls=True, limits=None):
     """Particles projected on `axes` (two coordinate indices), coloured by speed; `keep`
-    selects a subset; walls grey; fibre polylines over them."""
+    selects a subset; walls grey; fibre polylines over them. `limits` (low, high) default
+    to the drawn particles' extent."""
     kind = snapshot.point_data["type"]
     keep = np.ones(len(kind), bool) if keep is None else keep
     xy = snapshot.points[:, axes]
     wall = keep & (kind == BOUNDARY)
     material = keep & (kind != BOUNDARY)
-    fit_limits(ax, xy[(wall if walls else material) | material], spacing)
+    fit_limits(ax, limits if limits is not None else extent(xy[shown(snapshot, keep, walls)],
+                                                            spacing))
     area = marker_area(fig, ax, spacing)
     if walls:
         ax.scatter(*xy[wall].T, s=area, c=WALL_GREY, linewidths=0)
     order = np.flatnonzero(material)
-    if len(axes) == 2 and snapshot.points.shape[1] == 3 and keep.all():
+    if is_three_dimensional(snapshot) and keep.all():
         depth = 3 - sum(axes)  # the coordinate looked along: the nearest (lowest) last
         order = order[np.argsort(-snapshot.points[order, depth], kind="stable")]
     ax.scatter(*xy[order].T, s=area, c=speed(snapshot)[order], cmap="viridis", norm=scale,
@@ -128,35 +143,47 @@ def render_final(run, spacing, time_s, path):
     save_png(fig, run / "final.png", dpi=150)
 
 
-def render_moments(run, spacing, times, count):
-    chosen = [times[round(i * (len(times) - 1) / max(count - 1, 1))] for i in range(count)]
-    snapshots = [(t, read_snapshot(p)) for t, p in chosen]
-    fig, axes = plt.subplots(1, count, figsize=(4.5 * count, 4), layout="constrained",
-                             squeeze=False)
+def chosen_moments(run, times):
+    """The start, the snapshot of the largest kinetic energy (monitors.csv: one row per
+    snapshot) and the last: where the test begins, moves most and ends."""
+    energy = read_columns(run / "monitors.csv")["kinetic_energy_J"]
+    fastest = int(np.nanargmax(energy[: len(times)])) if energy else 0
+    return [times[i] for i in sorted({0, fastest, len(times) - 1})]
+
+
+def render_moments(run, spacing, times):
+    snapshots = [(t, read_snapshot(p)) for t, p in chosen_moments(run, times)]
+    fig, axes = plt.subplots(1, len(snapshots), figsize=(4.5 * len(snapshots), 4),
+                             layout="constrained", squeeze=False)
     scale = speed_scale(fig, list(axes.flat), top_speed([s for _, s in snapshots]))
+    vertical = 2 if is_three_dimensional(snapshots[0][1]) else 1  # 3D: the side views
+    view = [0, vertical]
+    corners = [extent(s.points[shown(s, None, vertical == 1)][:, view], spacing)
+               for _, s in snapshots]  # one frame for all, to compare them
+    limits = (np.min([c[0] for c in corners], axis=0), np.max([c[1] for c in corners], axis=0))
     for ax, (t, s) in zip(axes.flat, snapshots):
-        vertical = 2 if is_three_dimensional(s) else 1  # 3D: the side view
-        draw_particles(fig, ax, s, [0, vertical], spacing, scale, walls=vertical == 1)
+        draw_particles(fig, ax, s, view, spacing, scale, walls=vertical == 1, limits=limits)
         label(ax, t, "")
-    fig.suptitle(f"{run.resolve().name}")
+    fig.suptitle(f"{run.resolve().name}: start, fastest, end")
     save_png(fig, run / "moments.png", dpi=120)
 
 
-def plot_snapshots(run, moments=0):
-    """RUN_DIR/final.png, and with moments > 0 RUN_DIR/moments.png."""
+def plot_snapshots(run, moments=False):
+    """RUN_DIR/final.png, and with `moments` RUN_DIR/moments.png."""
     spacing = json.loads((run / "summary.json").read_text())["dx"]
     times = snapshot_times(run)
     if not times:
         raise SystemExit(f"{run}: snapshots.pvd lists no snapshot")
     render_final(run, spacing, *times[-1])
-    if moments > 0:
-        render_moments(run, spacing, times, moments)
+    if moments:
+        render_moments(run, spacing, times)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run_dir", type=Path)
-    parser.add_argument("--moments", type=int, default=0, metavar="K")
+    parser.add_argument("--moments", action="store_true",
+                        help="also write moments.png: the start, the fastest, the end")
     args = parser.parse_args()
     plot_snapshots(args.run_dir, args.moments)
 

@@ -50,6 +50,11 @@ private:
 struct BoundaryPart {
     std::string name;
     MotionSchedule motion = MotionSchedule::stationary();
+    // A solid body its dummies fill through (the U-box's bars): they take fluid neighbours
+    // on every side. Otherwise a dummy takes only the fluid in front of its own face
+    // (walls.md section 1), which keeps a thin sheet wetted on both faces from passing
+    // pressure, but leaves a particle in front of a bar 3 dx across with two dummies a row.
+    bool seen_from_every_side = false;
 };
 
 // Moves every boundary particle to time t: x = x0 + offset of its part, v = its part's

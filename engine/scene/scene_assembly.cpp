@@ -29,7 +29,7 @@ FlowScene<D> assemble_flow_scene(const SceneGeometry<D>& geometry, const SolverS
     const int layers = dummy_layer_count(s.h, s.dx);
     for (const PartSamples& part : geometry.parts) {
         const auto id = static_cast<PartId>(scene.parts.size());
-        scene.parts.push_back({part.name, part.motion});
+        scene.parts.push_back({part.name, part.motion, part.seen_from_every_side});
         std::vector<BoundarySample> samples = part.samples;
         if (s.wall_model == WallModel::dummy) {
             samples =

@@ -27,6 +27,7 @@ struct PartSamples {
     MotionSchedule motion = MotionSchedule::stationary();
     std::vector<BoundarySample> samples;
     std::function<std::vector<BoundarySample>(int layers)> dummies{};
+    bool seen_from_every_side = false; // BoundaryPart::seen_from_every_side
 };
 
 template <int D>

@@ -42,6 +42,7 @@ SceneGeometry<3> u_box_geometry(const UBox& u, Real dx) {
     g.parts = {std::move(box), std::move(partition), std::move(gate)};
     if (u.bar_count > 0) {
         PartSamples bars{"bars", MotionSchedule::stationary(), {}};
+        bars.seen_from_every_side = true; // solid, 3.25 dx across at the default dx
         const Real radius = 0.5 * u.bar_diameter;
         for (const auto& c : u.bar_centres()) {
             append(bars.samples, sample_vertical_cylinder({c[0], c[1], 0}, radius, opening, dx,

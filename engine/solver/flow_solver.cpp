@@ -303,15 +303,23 @@ void FlowSolver<D>::build_neighbour_lists() {
 // a dummy are neighbours only if the fluid particle is in front of the dummy's face, or
 // less than dummy_face_margin behind it ((x_f - x_w) . n_w > depth_w - dx / 2, walls.md
 // section 1): a thin solid sampled on both faces (the U-box's partition), whose layers
-// reach through it, then passes no pressure.
+// reach through it, then passes no pressure. The dummies of a part seen from every side
+// (a bar: BoundaryPart::seen_from_every_side) skip that test.
 template <int D>
 void FlowSolver<D>::build_wall_neighbour_list() {
     const Real radius = grid_.support() + grid_.skin();
     if (settings_.wall_model == WallModel::dummy) {
         const BoundaryParticles& walls = scene_.walls;
         const Real margin = dummy_face_margin(settings_.dx);
+        std::vector<std::uint8_t> every_side(scene_.parts.size());
+        for (std::size_t i = 0; i < scene_.parts.size(); ++i) {
+            every_side[i] = scene_.parts[i].seen_from_every_side;
+        }
         auto in_front = [&](ParticleIndex f, ParticleIndex w, const std::array<Real, D>& shift,
                             Real sign) { // sign: +1 for (x_f - x_w), -1 for (x_w - x_f)
+            if (every_side[walls.part[w]]) {
+                return true;
+            }
             Real side = 0;
             for (int d = 0; d < D; ++d) {
                 const Real r = grid_.build_positions(d)[f] - wall_grid_.build_positions(d)[w];

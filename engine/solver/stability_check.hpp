@@ -31,9 +31,13 @@ struct StabilityLimits {
 // between depth - dx and depth - dx / 2: the fluid on the other face of a sheet one dx
 // thick, the slump cone's, is further), and within half the dummy's spacings of it along
 // its tangents (the first layer tiles the face: this catches a particle past most of it),
-// unless another first-layer dummy whose patch it is in still holds it (it is less than
-// dx / 2 behind that one's face: in the corner where two faces meet, the slump cone's rim
-// and its inner face).
+// unless another first-layer dummy within the support whose patch it is in still holds it
+// (it is less than dx / 2 behind that one's face: in the corner where two faces meet, the
+// slump cone's rim and its inner face). The holding dummy may be further than the one it
+// is behind: at the U-box partition's lower edge, a particle 2 mm in front of the
+// partition's face lies in the patch of the bottom face's edge row (its samples are on the
+// edge, their patch reaches dx / 2 past it), and the face's dummy holding it is 1.23 dx
+// away.
 // Only the first layer, and only across its own patch of face: a thin solid's deeper
 // layers reach through it to the other side, and a face's plane runs on past its edges,
 // where other fluid is.

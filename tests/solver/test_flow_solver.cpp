@@ -219,6 +219,43 @@ TEST(StabilityCheck, NamesTheFirstBadParticle) {
     EXPECT_FALSE(check());
 }
 
+// Dummy walls at a thin sheet's convex edge: the U-box partition (10 mm, x = 0.1-0.11 m,
+// from its lower edge z = 0.19 m up) at dx = 4 mm, a set of layers per face. A particle 2 mm
+// in front of the face beside the edge is in the fluid, although it lies in the patch of
+// the bottom face's edge row (the run that stopped at t = 0.053 s had one there); a
+// particle 3 mm into the sheet has crossed it.
+TEST(StabilityCheck, AParticleBesideAThinSheetsEdgeHasNotCrossedIt) {
+    const Real dx = 0.004, l = 0.1, t = 0.01, w = 0.14, opening = 0.19, top = 0.4;
+    std::vector<BoundarySample> sheet;
+    for (const auto& face :
+         {sample_axis_aligned_rectangle(0, -1, {l, 0, opening}, {l, w, top}, dx),
+          sample_axis_aligned_rectangle(0, 1, {l + t, 0, opening}, {l + t, w, top}, dx),
+          sample_axis_aligned_rectangle(2, -1, {l, 0, opening}, {l + t, w, opening}, dx)}) {
+        const auto layers = dummy_layers(face, dx, 3);
+        sheet.insert(sheet.end(), layers.begin(), layers.end());
+    }
+    BoundaryParticles walls(3);
+    walls.add(sheet, 0);
+    const std::array<Real, 3> lower = {-0.05, -0.05, -0.05}, upper = {0.25, 0.2, 0.45};
+    CellGrid<3> grid(lower, upper, 3 * dx, 0.0005);
+    grid.build(walls);
+    StabilityLimits limits;
+    limits.rho0 = 1000;
+    limits.spacing = dx;
+    auto crossed = [&](Real x, Real y, Real z) {
+        Particles p(3);
+        const Real position[3] = {x, y, z};
+        p.add(Kind::mortar, position, 1000, 0.1);
+        const auto problem = check_stability<3>(p, limits, lower, upper, walls, grid);
+        return problem && problem->reason == "particle crossed a wall";
+    };
+    EXPECT_FALSE(crossed(0.09795, 0.117971, 0.192029)); // the stopped run's particle
+    EXPECT_FALSE(crossed(0.098, 0.07, 0.1905));
+    EXPECT_FALSE(crossed(0.105, 0.07, 0.1875)); // under the edge, in the gate's opening
+    EXPECT_TRUE(crossed(0.103, 0.07, 0.25));    // 3 mm into the sheet
+    EXPECT_TRUE(crossed(0.105, 0.07, 0.1925));  // 2.5 mm up through its lower edge
+}
+
 } // namespace
 } // namespace ecc
 
