@@ -76,7 +76,7 @@ def draw_particles(fig, ax, snapshot, axes, spacing, scale, keep=None, walls=Tru
     selects a subset; walls grey; fibre polylines over them. `limits` (low, high) default
     to the drawn particles' extent."""
     kind = snapshot.point_data["type"]
-    keep = np.ones(len(kind), bool) if keep is None else keep
+    keep = shown(snapshot, keep, walls=True)
     xy = snapshot.points[:, axes]
     wall = keep & (kind == BOUNDARY)
     material = keep & (kind != BOUNDARY)

@@ -160,6 +160,9 @@ std::size_t displace_nearest_mortar(Particles& particles, ParticleIndex first_fi
     if (!(spacing > 0) || first_fibre_particle > particles.size()) {
         throw std::invalid_argument("displace_nearest_mortar: spacing <= 0 or a bad first index");
     }
+    if (first_fibre_particle == 0) {
+        return 0; // no mortar to displace (a scene check refuses an empty fill earlier)
+    }
     const MortarCells<D> cells(particles, first_fibre_particle, spacing);
     std::vector<std::uint8_t> removed(particles.size(), 0);
     std::size_t count = 0;
