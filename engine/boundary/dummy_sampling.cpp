@@ -143,12 +143,17 @@ std::vector<BoundarySample> dummy_vertical_cylinder(const Vec3& base_centre, Rea
                     dummy_at({base_centre[0], base_centre[1], z}, {1, 0, 0}, radius, 3, dx));
                 continue;
             }
+            // Around the ring (tangent2) a dummy's patch spans its share of the surface's
+            // circle, 2 R sin(pi / count): a bar a few dx across has rings of few dummies.
+            const Real arc = 2 * radius * std::sin(std::numbers::pi / static_cast<Real>(count));
             for (long i = 0; i < count; ++i) {
                 const Real angle = 2 * std::numbers::pi * static_cast<Real>(i) / count;
                 const Vec3 normal{std::cos(angle), std::sin(angle), 0};
-                out.push_back(
+                BoundarySample d =
                     dummy_at({base_centre[0] + r * normal[0], base_centre[1] + r * normal[1], z},
-                             normal, radius - r, 3, dx));
+                             normal, radius - r, 3, dx);
+                d.spacing[spacing_slot(1, false)] = d.spacing[spacing_slot(1, true)] = arc;
+                out.push_back(d);
             }
         }
     }

@@ -15,12 +15,14 @@
 //   nearest face. Its convex edges are filled once, not once per face.
 // - dummy_vertical_cylinder: a solid bar as rings at radii R - (k + 1/2) dx, each of
 //   round(2 pi r / dx) dummies (one on the axis where that is below one), in rows of the
-//   bar's height.
+//   bar's height. Its tangents: vertical, then around the ring.
 // - dummy_layers: any other surface (segments, rectangles, polygons, cones, bars), each
 //   surface sample extruded along -normal at depths (k + 1/2) dx, k < layers. A thin solid
 //   sampled on both faces so gets one set of layers per face. Where two faces meet at a
 //   corner of the fluid the extrusion leaves the corner's wedge unfilled (a limitation:
 //   the open box fills its own).
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "boundary/boundary_particles.hpp"
@@ -40,6 +42,24 @@ int dummy_layer_count(Real h, Real dx);
 // dx / 2 behind this face, out of reach.
 inline Real dummy_face_margin(Real dx) {
     return dx / 2;
+}
+
+// Whether r = x_a - x_k lies within half of dummy k's spacings from it along each of its
+// tangents: within the patch of face the dummy stands for (a first layer tiles its face).
+template <int D>
+bool within_dummy_patch(const BoundaryParticles& walls, ParticleIndex k,
+                        const std::array<Real, D>& r) {
+    for (int j = 0; j < D - 1; ++j) {
+        const auto& tangent = j == 0 ? walls.tangent1 : walls.tangent2;
+        Real xi = 0;
+        for (int d = 0; d < D; ++d) {
+            xi += r[d] * tangent[d][k];
+        }
+        if (!(std::abs(xi) < 0.5 * walls.spacing[spacing_slot(j, xi > 0)][k])) {
+            return false;
+        }
+    }
+    return true;
 }
 
 // The open box of wall_sampling.hpp's sample_open_box_2d/3d (dimension 2: components 0 and

@@ -10,6 +10,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include "boundary/dummy_sampling.hpp"
+#include "boundary/fibre_wall_contact.hpp"
 #include "boundary/motion.hpp"
 #include "fibres/implicit_links.hpp"
 #include "fibres/link_forces.hpp"
@@ -462,6 +463,14 @@ void FlowSolver<D>::solve_fibre_links(Real interval) {
 }
 
 template <int D>
+void FlowSolver<D>::hold_fibres_off_walls() {
+    if (settings_.wall_model != WallModel::dummy || !scene_.fibres || scene_.fluid.links.empty()) {
+        return;
+    }
+    ecc::hold_fibres_off_walls<D>(scene_.fluid, scene_.walls, wall_grid_, settings_.dx);
+}
+
+template <int D>
 void FlowSolver<D>::solve_viscous_step(Real interval, const char* stage) {
     ScopedPhase timed(phase_times_, Phase::viscous_solve);
     Particles& p = scene_.fluid;
@@ -608,6 +617,7 @@ void FlowSolver<D>::step_weakly_compressible() {
         ++steps_;
         previous_dt_ = dt;
         move_walls_to_time(time_);
+        hold_fibres_off_walls();
     }
     if (settings_.density_filter_interval > 0 &&
         steps_ % static_cast<std::uint64_t>(settings_.density_filter_interval) == 0) {
@@ -705,6 +715,7 @@ void FlowSolver<D>::step_incompressible() {
     ++steps_;
     previous_dt_ = dt;
     move_walls_to_time(time_);
+    hold_fibres_off_walls();
 }
 
 template <int D>

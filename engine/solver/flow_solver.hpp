@@ -140,6 +140,10 @@ private:
     // With fibre_link_solver = implicit: the links' backward-Euler step over `interval`
     // (fibres/implicit_links.hpp), on the velocities, at the evaluation's positions.
     void solve_fibre_links(Real interval);
+    // Dummy walls with fibres: the fibre particles behind a solid's surface back onto it,
+    // their velocity into the wall removed (boundary/fibre_wall_contact.hpp), at the end of
+    // a step (timed as integration).
+    void hold_fibres_off_walls();
 
     FlowScene<D> scene_;
     SolverSettings settings_;

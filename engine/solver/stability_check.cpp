@@ -29,24 +29,6 @@ bool behind_within_footprint(const BoundaryParticles& walls, ParticleIndex k,
     return psi < 0 && tangential_factor<D>(r, psi, point) > 0;
 }
 
-// Whether r = x_a - x_k lies within half of dummy k's spacings from it along each of its
-// tangents: within the patch of face the dummy stands for.
-template <int D>
-bool within_dummy_patch(const BoundaryParticles& walls, ParticleIndex k,
-                        const std::array<Real, D>& r) {
-    for (int j = 0; j < D - 1; ++j) {
-        const auto& tangent = j == 0 ? walls.tangent1 : walls.tangent2;
-        Real xi = 0;
-        for (int d = 0; d < D; ++d) {
-            xi += r[d] * tangent[d][k];
-        }
-        if (!(std::abs(xi) < 0.5 * walls.spacing[spacing_slot(j, xi > 0)][k])) {
-            return false;
-        }
-    }
-    return true;
-}
-
 template <int D>
 Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& limits,
                    const std::array<Real, D>& lower, const std::array<Real, D>& upper,

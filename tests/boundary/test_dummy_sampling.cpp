@@ -1,5 +1,6 @@
 // Dummy-particle layers (boundary/dummy_sampling.hpp): how many, where, and which normal.
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <tuple>
 
@@ -107,6 +108,33 @@ TEST(DummySampling, FrustumAndAnnulusRingsLieBehindTheirFaces) {
     // Two radial cells at r = 0.10375 and 0.11125 m: 65 + 70 dummies a layer.
     EXPECT_EQ(per_layer, 135u);
     EXPECT_EQ(rim.size(), 3 * per_layer);
+}
+
+// The U-box's bar (radius 6.5 mm at dx 4 mm): its first ring has 7 dummies, 51 degrees
+// apart. Their patches (within half a spacing along each tangent, as the crossing check
+// and the fibre contact take them) cover its surface at every angle: a point on the surface
+// or 1.5 mm inside it lies in the patch of one, and within dx / 2 of its face.
+TEST(DummySampling, ABarsFirstRingCoversItsSurface) {
+    const Real dx = 0.004, radius = 0.0065, z = 0.05;
+    const auto bar = dummy_vertical_cylinder({0, 0, 0}, radius, 0.1, dx, 3);
+    BoundaryParticles walls(3);
+    walls.add(bar, 0);
+    for (const Real depth : {0.0, 0.0015}) {
+        for (int i = 0; i < 360; ++i) {
+            const Real angle = 2 * std::numbers::pi * i / 360, rho = radius - depth;
+            bool covered = false;
+            for (ParticleIndex k = 0; k < walls.size() && !covered; ++k) {
+                const std::array<Real, 3> r = {rho * std::cos(angle) - walls.x[0][k],
+                                               rho * std::sin(angle) - walls.x[1][k],
+                                               z - walls.x[2][k]};
+                const Real behind =
+                    walls.depth[k] - (r[0] * walls.normal[0][k] + r[1] * walls.normal[1][k]);
+                covered = walls.depth[k] < dx && std::abs(behind) < dummy_face_margin(dx) &&
+                          within_dummy_patch<3>(walls, k, r);
+            }
+            EXPECT_TRUE(covered) << "angle " << i << " degrees, " << depth << " m inside";
+        }
+    }
 }
 
 } // namespace
