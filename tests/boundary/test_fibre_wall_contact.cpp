@@ -6,6 +6,7 @@
 #include "boundary/dummy_sampling.hpp"
 #include "boundary/fibre_wall_contact.hpp"
 #include "boundary/wall_sampling.hpp"
+#include "partition_dummies_support.hpp"
 
 namespace ecc {
 namespace {
@@ -83,23 +84,18 @@ TEST(FibreWallContact, AFibreParticleInsideABarGoesBackOutToItsSurface) {
     EXPECT_GE(held.p.v[0][0] * std::cos(angle) + held.p.v[1][0] * std::sin(angle), -1e-15);
 }
 
-// The U-box partition (10 mm, a set of layers per face, as StabilityCheck's test): a fibre
+// The U-box partition (10 mm, a set of layers per face): a fibre
 // particle 1 mm into its right face goes back to that face, not through to the left one; a
 // particle 2 mm in front of the left face beside its lower edge lies in the bottom face's
 // edge patch, behind that face's plane, and is left where it is (it is in the fluid).
 TEST(FibreWallContact, AThinSheetHoldsAFibreOnTheFaceItCameThrough) {
-    const Real dx = 0.004, l = 0.1, t = 0.01, w = 0.14, opening = 0.19, top = 0.4;
-    std::vector<BoundarySample> sheet;
-    for (const auto& face :
-         {sample_axis_aligned_rectangle(0, -1, {l, 0, opening}, {l, w, top}, dx),
-          sample_axis_aligned_rectangle(0, 1, {l + t, 0, opening}, {l + t, w, top}, dx),
-          sample_axis_aligned_rectangle(2, -1, {l, 0, opening}, {l + t, w, opening}, dx)}) {
-        const auto layers = dummy_layers(face, dx, 3);
-        sheet.insert(sheet.end(), layers.begin(), layers.end());
-    }
-    auto right = hold<3>(sheet, dx, Kind::fibre, {l + t - 0.001, 0.07, 0.25}, {-0.1, 0, 0});
+    const Real dx = 0.004;
+    const test::PartitionGeometry g;
+    const Real right_face = g.face + g.thickness;
+    const auto sheet = test::partition_dummies(dx, g);
+    auto right = hold<3>(sheet, dx, Kind::fibre, {right_face - 0.001, 0.07, 0.25}, {-0.1, 0, 0});
     EXPECT_EQ(right.moved, 1u);
-    EXPECT_NEAR(right.p.x[0][0], l + t, 1e-12);
+    EXPECT_NEAR(right.p.x[0][0], right_face, 1e-12);
     EXPECT_NEAR(right.p.v[0][0], 0, 1e-15);
 
     auto beside_edge = hold<3>(sheet, dx, Kind::fibre, {0.098, 0.07, 0.1905}, {0, 0, 0.1});

@@ -11,6 +11,7 @@
 
 #include "boundary/dummy_sampling.hpp"
 #include "boundary/wall_sampling.hpp"
+#include "partition_dummies_support.hpp"
 #include "scene/lattice_fill.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/solver_test_support.hpp"
@@ -225,15 +226,8 @@ TEST(StabilityCheck, NamesTheFirstBadParticle) {
 // the bottom face's edge row (the run that stopped at t = 0.053 s had one there); a
 // particle 3 mm into the sheet has crossed it.
 TEST(StabilityCheck, AParticleBesideAThinSheetsEdgeHasNotCrossedIt) {
-    const Real dx = 0.004, l = 0.1, t = 0.01, w = 0.14, opening = 0.19, top = 0.4;
-    std::vector<BoundarySample> sheet;
-    for (const auto& face :
-         {sample_axis_aligned_rectangle(0, -1, {l, 0, opening}, {l, w, top}, dx),
-          sample_axis_aligned_rectangle(0, 1, {l + t, 0, opening}, {l + t, w, top}, dx),
-          sample_axis_aligned_rectangle(2, -1, {l, 0, opening}, {l + t, w, opening}, dx)}) {
-        const auto layers = dummy_layers(face, dx, 3);
-        sheet.insert(sheet.end(), layers.begin(), layers.end());
-    }
+    const Real dx = 0.004;
+    const auto sheet = test::partition_dummies(dx);
     BoundaryParticles walls(3);
     walls.add(sheet, 0);
     const std::array<Real, 3> lower = {-0.05, -0.05, -0.05}, upper = {0.25, 0.2, 0.45};
