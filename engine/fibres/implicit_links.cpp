@@ -4,7 +4,13 @@
 #include <cstddef>
 #include <vector>
 
+// GCC 12's false -Wmaybe-uninitialized inside its avx512fintrin.h, where Eigen's AVX-512
+// packets inline (the Cholesky pivots; see calibration/least_squares.hpp).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <Eigen/Dense>
+#pragma GCC diagnostic pop
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -70,7 +76,7 @@ void solve_chain(Particles& p, const FibreLinks& links, std::size_t first, std::
     // (M + tau^2 L) dv = tau F - tau^2 L v: diagonal blocks, the off-diagonal ones are
     // -tau^2 K_k between nodes k and k + 1; forward elimination, then back substitution.
     const Real tau2 = tau * tau;
-    std::vector<Block> pivot_inverse(n); // of the eliminated diagonal blocks
+    std::vector<Eigen::LLT<Block>> pivot(n); // Cholesky of the eliminated diagonal blocks
     std::vector<Vector> rhs(n);
     for (std::size_t k = 0; k < n; ++k) {
         Block diagonal = p.mass[node(k)] * Block::Identity();
@@ -86,11 +92,11 @@ void solve_chain(Particles& p, const FibreLinks& links, std::size_t first, std::
         }
         if (k > 0) { // eliminate node k - 1: off-diagonal B = -tau^2 K_(k-1), symmetric
             const Block coupling = -tau2 * stiffness[k - 1];
-            const Block gain = coupling * pivot_inverse[k - 1];
+            const Block gain = pivot[k - 1].solve(coupling).transpose(); // B P^-1, both symmetric
             diagonal -= gain * coupling;
             b -= gain * rhs[k - 1];
         }
-        pivot_inverse[k] = diagonal.inverse();
+        pivot[k].compute(diagonal);
         rhs[k] = b;
     }
     Vector next = Vector::Zero();
@@ -99,7 +105,7 @@ void solve_chain(Particles& p, const FibreLinks& links, std::size_t first, std::
         if (k + 1 < n) {
             b += tau2 * stiffness[k] * next; // - B dv_(k+1), B = -tau^2 K_k
         }
-        const Vector dv = pivot_inverse[k] * b;
+        const Vector dv = pivot[k].solve(b);
         for (int d = 0; d < D; ++d) {
             p.v[d][node(k)] += dv[d];
         }

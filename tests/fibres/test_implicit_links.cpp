@@ -209,4 +209,66 @@ TEST(ImplicitLinks, AStretchedChainReleasesItsTensionAndStaysOnItsLine) {
     EXPECT_LT(deviation, 1e-9 * 0.012); // round-off of the tilted directions
 }
 
+// A fibre of the U-box under the implicit pressure (t = 0.214 s, dt 0.74 ms, fibre_mass =
+// own_volume: 4.2e-9 kg a particle), as the run recorded it: links 1 and 4 barely taut
+// (2.0000009 and 2.0144 mm), 3 and 6 slack. tau^2 EA / r0 is 3e6 times a particle's mass;
+// the 3x3 cofactor inverse of a pivot block then lost the rigid motion of the sub-chain
+// 0-2 and gave it 11.5 m/s out of velocities of 0.2 m/s. The momentum stays (to rounding)
+// and the change is that of the links' few-micrometre stretches: under 0.1 m/s.
+TEST(ImplicitLinks, ALightFibreAtTheImplicitPressuresStepKeepsItsMomentum) {
+    struct Node {
+        Real mass;
+        std::array<Real, 3> x, v;
+    };
+    const Node chain[] = {
+        {4.2276977942826264e-09,
+         {0.085768477362970039, 0.045314292067766215, 0.25004443308354357},
+         {-0.010215575715450816, 0.013603510477964435, -0.17155122958190941}},
+        {4.2277447284815651e-09,
+         {0.084439790019135902, 0.046786999497646704, 0.24978806149350338},
+         {-0.010444632828537539, 0.014057843204137672, -0.17892141016455129}},
+        {4.227791666849184e-09,
+         {0.083736750188410564, 0.047626698906353827, 0.24809281448177917},
+         {-0.0072998614260885537, 0.011591508205122409, -0.20182737000165277}},
+        {4.2278386093861778e-09,
+         {0.083047990842429656, 0.048453989023260854, 0.24640725767021557},
+         {0.0013460069112411282, 0.0016127555054571961, -0.18914455324803262}},
+        {4.2278855560932413e-09,
+         {0.082268300890708509, 0.049378539791747819, 0.24479633319992589},
+         {0.0043343487393839612, -0.00061673822072542603, -0.20991082170639758}},
+        {4.2279325069710686e-09,
+         {0.081283118759764322, 0.050533903394258194, 0.24346528670394324},
+         {0.0026639128669775423, 0.0024093802351059786, -0.22977317770530545}},
+        {4.2279794620203553e-09,
+         {0.080420371795402928, 0.051557674805645694, 0.24197955821225006},
+         {0.010862896311115314, -0.006706335444027346, -0.22405041788964292}},
+    };
+    Particles p(3);
+    for (const Node& n : chain) {
+        const ecc::ParticleIndex a = p.add(ecc::Kind::fibre, n.x, 2065, n.mass, 0);
+        for (int d = 0; d < 3; ++d) {
+            p.v[d][a] = n.v[d];
+        }
+        if (a > 0) {
+            p.links.add(a - 1, a, r0);
+        }
+    }
+    const Particles start = p;
+    ecc::apply_implicit_link_step<3>(p, 51.128477959377804, no_periods, 0.00074192905024424681);
+    std::array<Real, 3> momentum{};
+    Real mass = 0, largest = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        mass += p.mass[a];
+        for (int d = 0; d < 3; ++d) {
+            const Real dv = p.v[d][a] - start.v[d][a];
+            momentum[d] += p.mass[a] * dv;
+            largest = std::max(largest, std::abs(dv));
+        }
+    }
+    for (int d = 0; d < 3; ++d) {
+        EXPECT_LT(std::abs(momentum[d]) / mass, 1e-9) << "axis " << d;
+    }
+    EXPECT_LT(largest, 0.1);
+}
+
 } // namespace
