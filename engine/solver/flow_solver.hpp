@@ -10,7 +10,9 @@
 // With `implicit_viscosity` the pair-form viscous term and the wall friction are
 // integrated by backward Euler (the scheme: flow_solver.cpp, step()); with
 // `implicit_fibre_links` (the default) the link tension too, fibre by fibre
-// (fibres/implicit_links.hpp), after the velocity update of each half step.
+// (fibres/implicit_links.hpp), after the velocity update of each half step. On dummy
+// walls every step ends by holding the fibre particles off the solids
+// (boundary/fibre_wall_contact.hpp).
 #include <array>
 #include <functional>
 #include <optional>
