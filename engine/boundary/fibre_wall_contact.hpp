@@ -1,9 +1,9 @@
 #pragma once
 // Fibre particles held off the solids (dummy walls, walls.md section 1). A dummy wall holds
 // a particle by its pressure, a force on the particle's volume; a fibre particle of
-// fibre_mass = own_volume has a mortar particle's ~1e-3 of it, and its links carry the
-// fibre's tension. A tensioned fibre wrapped on a bar (the U-box's) is so pulled through
-// it, which the flow's pressure cannot stop. A fibre is a solid: its contact with the
+// fibre_mass = own_volume has ~3e-5 of a mortar particle's (the U-box's), and its links
+// carry the fibre's tension. A tensioned fibre wrapped on a bar (the U-box's) is so pulled
+// through it, which the flow's pressure cannot stop. A fibre is a solid: its contact with the
 // formwork is a unilateral constraint. After each step, a fibre particle that is behind a
 // solid's surface (the face of a first-layer dummy, dx / 2 in front of it, within that
 // dummy's patch) by less than the face margin dx / 2 is moved back onto the surface along
