@@ -20,7 +20,7 @@
 // symmetric positive definite and block tridiagonal along each chain: solved exactly, one
 // fibre at a time (block Thomas algorithm, each pivot block by its Cholesky factor: a
 // light fibre particle's mass is ~3e-7 of tau^2 EA / r0 at the implicit pressure's dt, and
-// the 3x3 cofactor inverse lost a sub-chain's rigid motion to rounding, giving it 8-26 m/s
+// the 3x3 cofactor inverse lost a sub-chain's rigid motion to rounding, giving it 11.5 m/s
 // in the U-box). The link modes are then stable and damped at
 // any dt (for one stretched link the step's amplification stays below 1 for every
 // omega dt), so the fibre-link limit of section 6 is dropped. Linear momentum is
