@@ -23,6 +23,7 @@
 //   the open box fills its own).
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "boundary/boundary_particles.hpp"
@@ -60,6 +61,26 @@ bool within_dummy_patch(const BoundaryParticles& walls, ParticleIndex k,
         }
     }
     return true;
+}
+
+// For dummy k and a point at r = x - x_k (r2 = |r|^2): how far the point is behind k's
+// face, depth_k - r . n_k, if k is an acting first-layer dummy (depth below `spacing`)
+// within the support (r2 < support2) whose patch holds the point; nothing otherwise. The
+// crossing check (solver/stability_check.cpp) and the fibre contact
+// (boundary/fibre_wall_contact.cpp) read a wall's surface through it.
+template <int D>
+std::optional<Real> behind_first_layer_face(const BoundaryParticles& walls, ParticleIndex k,
+                                            const std::array<Real, D>& r, Real r2, Real spacing,
+                                            Real support2) {
+    if (walls.acting[k] == 0 || !(walls.depth[k] > 0 && walls.depth[k] < spacing) ||
+        !(r2 < support2) || !within_dummy_patch<D>(walls, k, r)) {
+        return std::nullopt;
+    }
+    Real psi = 0;
+    for (int d = 0; d < D; ++d) {
+        psi += r[d] * walls.normal[d][k];
+    }
+    return walls.depth[k] - psi;
 }
 
 // The open box of wall_sampling.hpp's sample_open_box_2d/3d (dimension 2: components 0 and

@@ -21,18 +21,15 @@ void for_each_patch_holding(const std::array<Real, D>& x, const BoundaryParticle
         wall_grid.cell_containing(x),
         [&](ParticleIndex begin, ParticleIndex end, const std::array<Real, D>& shift) {
             for (ParticleIndex k = begin; k != end; ++k) {
-                if (walls.acting[k] == 0 || !(walls.depth[k] > 0 && walls.depth[k] < spacing)) {
-                    continue;
-                }
                 std::array<Real, D> r;
-                Real r2 = 0, psi = 0;
+                Real r2 = 0;
                 for (int d = 0; d < D; ++d) {
                     r[d] = x[d] - (walls.x[d][k] + shift[d]);
                     r2 += r[d] * r[d];
-                    psi += r[d] * walls.normal[d][k];
                 }
-                if (r2 < support2 && within_dummy_patch<D>(walls, k, r)) {
-                    f(k, walls.depth[k] - psi);
+                if (const auto behind =
+                        behind_first_layer_face<D>(walls, k, r, r2, spacing, support2)) {
+                    f(k, *behind);
                 }
             }
         });

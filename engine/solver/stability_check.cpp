@@ -77,18 +77,12 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
                     r2 += r[d] * r[d];
                 }
                 if (walls.depth[k] > 0) {
-                    if (walls.depth[k] < limits.spacing && r2 < support2) {
-                        Real psi = 0;
-                        for (int d = 0; d < D; ++d) {
-                            psi += r[d] * walls.normal[d][k];
-                        }
-                        if (within_dummy_patch<D>(walls, k, r)) {
-                            const Real behind = walls.depth[k] - psi;
-                            behind_a_dummy_face =
-                                behind_a_dummy_face ||
-                                (r2 < first_layer2 && behind > margin && behind < 2 * margin);
-                            held_by_a_dummy_face = held_by_a_dummy_face || behind <= margin;
-                        }
+                    if (const auto behind =
+                            behind_first_layer_face<D>(walls, k, r, r2, limits.spacing, support2)) {
+                        behind_a_dummy_face =
+                            behind_a_dummy_face ||
+                            (r2<first_layer2&& * behind> margin && *behind < 2 * margin);
+                        held_by_a_dummy_face = held_by_a_dummy_face || *behind <= margin;
                     }
                 } else if (r2 < nearest) {
                     nearest = r2;
