@@ -424,6 +424,7 @@ TimeStep FlowSolver<D>::evaluation_time_step() const {
     if (settings_.pressure_solver == PressureSolver::implicit) {
         TimeStepParameters::Incompressible rule;
         rule.velocity_cfl = settings_.velocity_cfl;
+        rule.acceleration_cfl = settings_.acceleration_cfl;
         rule.dt_max = settings_.dt_max;
         for (const BoundaryPart& part : scene_.parts) {
             if (part.motion.active(time_)) {

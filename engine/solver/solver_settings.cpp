@@ -85,6 +85,8 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
                 "or the implicit incompressible step at the velocity dt (incompressible.md)")
         .real("velocity_cfl", 0.4, "", "implicit pressure: dt <= velocity_cfl h / max|v|", 0.01,
               1.0)
+        .real("acceleration_cfl", 0.03, "",
+              "implicit pressure: dt <= acceleration_cfl sqrt(h / max|a|)", 0.001, 1.0)
         .real("dt_max", 0.005, "s", "implicit pressure: the largest time step", 1e-7, 1.0)
         .real("pressure_tolerance", 1e-3, "",
               "implicit pressure: root mean square relative density error a solve leaves", 1e-7,
@@ -183,6 +185,7 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
         c.text("pressure_solver"), {{"weakly_compressible", PressureSolver::weakly_compressible},
                                     {"implicit", PressureSolver::implicit}});
     s.velocity_cfl = c.real("velocity_cfl");
+    s.acceleration_cfl = c.real("acceleration_cfl");
     s.dt_max = c.real("dt_max");
     s.pressure_tolerance = c.real("pressure_tolerance");
     s.pressure_max_iterations = static_cast<int>(c.integer("pressure_max_iterations"));

@@ -10,11 +10,12 @@
 //
 //     dt = min(C_a sqrt(h / max|a|), C_v h / max|v|, dt_max, 0.1 dx / max|v_part|)
 //
-// (C_v = velocity_cfl), the last for the moving parts (a lifted cone moves a tenth of a
-// spacing a step). C_a = 0.03 replaces C_cfl, a measured bound (perf/incompressible): a
-// settled column (hydrostatic-2d, implicit viscosity) ran at 0.11 sqrt(h / g) and went
-// unstable at 0.15 at dx = 4 mm, went unstable at 0.1 at dx = 2 mm, and its 3D tank settled
-// within 1 % at 0.03 (at 0.05, 8 % off).
+// (C_v = velocity_cfl, C_a = acceleration_cfl), the last for the moving parts (a lifted
+// cone moves a tenth of a spacing a step). C_a = 0.03 replaces C_cfl, a measured bound
+// (perf/incompressible, "What bounds the implicit step"). A settled column's velocity noise
+// and pressure error grow with dt (about 0.4 g dt of residual speed), and a 2D column goes
+// unstable near dt = 0.6-0.9 h / sqrt(g H) (measured at two depths and two spacings):
+// the depth sets the bound, not sqrt(h / g). At 0.03 the columns' layers are within 2 %.
 //
 // Two parts: TimeStepMaxima, which the passes of one force evaluation fill (each particle,
 // or each thread's block, observes its values; blocks are merged), and compute_time_step,

@@ -87,6 +87,44 @@ TEST(TimeStep, EachCriterionCanLimit) {
     EXPECT_NEAR(step.dt, dt_acceleration, 8 * eps * dt_acceleration);
 }
 
+// The implicit incompressible pressure's rule (time/time_step.hpp): no acoustic candidate;
+// its acceleration coefficient, velocity CFL, dt_max and moving-part limit each limit in
+// turn, at the hand-computed values (a few roundings: 8 eps).
+TEST(TimeStep, TheImplicitPressuresRuleTakesItsOwnCoefficients) {
+    TimeStepParameters p = parameters(false, false);
+    p.incompressible = TimeStepParameters::Incompressible{};
+    p.incompressible->acceleration_cfl = 0.06;
+    TimeStepMaxima m = maxima(9.81, 17.155, 50, 17000); // the acoustic 3.0e-5 s is not a candidate
+    m.observe_speed(0.01);
+
+    // 0.06 sqrt(0.0026 / 9.81) = 9.768028e-4 s, below 0.4 * 0.0026 / 0.01 = 0.104 s.
+    TimeStep step = compute_time_step(p, m);
+    EXPECT_EQ(step.limited_by, TimeStepCriterion::acceleration);
+    const Real dt_a = 0.06 * std::sqrt(h / 9.81);
+    EXPECT_NEAR(step.dt, dt_a, 8 * eps * dt_a);
+
+    // Twice the coefficient, twice the step.
+    p.incompressible->acceleration_cfl = 0.12;
+    EXPECT_NEAR(compute_time_step(p, m).dt, 2 * dt_a, 16 * eps * dt_a);
+
+    // 0.4 h / max|v| at 2 m/s: 5.2e-4 s.
+    m.observe_speed(2);
+    step = compute_time_step(p, m);
+    EXPECT_EQ(step.limited_by, TimeStepCriterion::velocity);
+    EXPECT_NEAR(step.dt, 0.4 * h / 2, 8 * eps * 5.2e-4);
+
+    // dt_max below both; then a part moving at 10 m/s: dx / 10 per step, 2e-5 s.
+    TimeStepMaxima slow = maxima(9.81, 0, 0, 0);
+    p.incompressible->dt_max = 1e-4;
+    step = compute_time_step(p, slow);
+    EXPECT_EQ(step.limited_by, TimeStepCriterion::dt_max);
+    EXPECT_EQ(step.dt, 1e-4);
+    p.incompressible->part_speed = 10;
+    step = compute_time_step(p, slow);
+    EXPECT_EQ(step.limited_by, TimeStepCriterion::moving_part);
+    EXPECT_NEAR(step.dt, 0.1 * dx / 10, 8 * eps * 2e-5);
+}
+
 TEST(TimeStep, CriteriaScaleAsTheirFormulas) {
     // Quadrupling max|a| halves the acceleration dt; doubling mu_eff halves the viscous dt
     // (each a ratio of two computed values: 8 eps).
