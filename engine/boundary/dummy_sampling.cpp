@@ -46,7 +46,9 @@ std::vector<BoundarySample> dummy_open_box(int dimension, const Vec3& lower, con
     std::array<Real, 3> step{dx, dx, dx};
     for (int d = 0; d < dimension; ++d) {
         cells[d] = sample_intervals(upper[d] - lower[d], dx);
-        step[d] = (upper[d] - lower[d]) / cells[d];
+        // Up, a spacing apart like the fluid's rows: a box 37.5 spacings high spaced its
+        // floor's layers 0.987 dx apart and pushed the floor row up (perf/incompressible).
+        step[d] = d == vertical ? dx : (upper[d] - lower[d]) / cells[d];
     }
     // Index ranges: [-layers, cells + layers) across, [-layers, cells) up.
     std::array<int, 3> first{0, 0, 0}, last{1, 1, 1};

@@ -8,8 +8,8 @@
 // Two ways to make them:
 // - dummy_open_box: the open box (the tanks, the U-box, the moulds) as a lattice shell of
 //   `layers` cells below its floor and outside its walls, edges and corners filled, the
-//   lattice fitting the box (n = sample_intervals(L, dx) cells per axis, both faces on
-//   cell boundaries). Corner dummies take the diagonal normal.
+//   lattice fitting the box across (n = sample_intervals(L, dx) cells per axis, both faces
+//   on cell boundaries) and dx tall up. Corner dummies take the diagonal normal.
 // - dummy_solid_box: a solid box standing in the fluid (dambreak-3d's obstacle) as the
 //   lattice of its cells within `layers` of its faces, each dummy with the normal of its
 //   nearest face. Its convex edges are filled once, not once per face.
@@ -84,7 +84,9 @@ std::optional<Real> behind_first_layer_face(const BoundaryParticles& walls, Part
 }
 
 // The open box of wall_sampling.hpp's sample_open_box_2d/3d (dimension 2: components 0 and
-// 1, the vertical last), as a dummy shell `layers` thick, up to upper's vertical coordinate.
+// 1, the vertical last), as a dummy shell `layers` thick. Across, the box's cells divide its
+// width; up, they are dx tall (the fluid's rows stand on the floor dx apart), so the shell
+// reaches the whole number of spacings nearest upper's vertical coordinate.
 std::vector<BoundarySample> dummy_open_box(int dimension, const Vec3& lower, const Vec3& upper,
                                            Real dx, int layers);
 

@@ -48,6 +48,28 @@ TEST(DummySampling, OpenBox2DIsAShellWithFilledCorners) {
     EXPECT_TRUE(cells.count({-3, -3}));      // the corner's far site
 }
 
+// A box 5.5 spacings high: its floor's layers and its walls' rows stay a spacing apart,
+// on the rows of a fluid standing on the floor (z = (j + 1/2) dx), up to 6 rows.
+TEST(DummySampling, AnOpenBoxsRowsAreASpacingApartWhateverItsHeight) {
+    const Real dx = 0.01;
+    const auto dummies = dummy_open_box(2, {0, 0, 0}, {0.1, 0.055, 0}, dx, 3);
+    std::set<long> rows;
+    for (const BoundarySample& s : dummies) {
+        const Real j = s.position[1] / dx - 0.5;
+        EXPECT_NEAR(j, std::round(j), 1e-9) << "z = " << s.position[1];
+        rows.insert(std::lround(j));
+        if (s.position[1] < 0) {
+            EXPECT_NEAR(s.depth,
+                        -s.position[1] * std::abs(s.normal[1]) +
+                            std::max(Real(0), -s.position[0]) * std::abs(s.normal[0]) +
+                            std::max(Real(0), s.position[0] - 0.1) * std::abs(s.normal[0]),
+                        1e-12);
+        }
+    }
+    EXPECT_EQ(*rows.begin(), -3);
+    EXPECT_EQ(*rows.rbegin(), 5); // six rows above the floor: z up to 0.055 rounded to 0.06
+}
+
 // 3D: 4 x 4 x 2 cells, 2 layers: below the floor 8 x 8 x 2 = 128, beside the walls
 // (8 x 8 - 4 x 4) x 2 = 96.
 TEST(DummySampling, OpenBox3DCountsItsShell) {

@@ -85,7 +85,7 @@ ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end) {
 }
 
 // 2D, 25 rows at dx = 4 mm in a 10 cm tank, 2 s, the implicit viscous step: measured, the
-// lower half's layers within 1.9 %, the wall row 0.8 %, the top layer 0.05 % of H from where
+// lower half's layers within 1.1 %, the wall row 1.1 %, the top layer 0.06 % of H from where
 // it started, 2,896 steps (the weakly compressible step would take ~19,000: its acoustic dt
 // for a 10 cm column is 0.2 h / c0 = 105 us).
 TEST(ImplicitPressure, HydrostaticColumn2D) {
