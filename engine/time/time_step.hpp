@@ -13,9 +13,10 @@
 // (C_v = velocity_cfl, C_a = acceleration_cfl), the last for the moving parts (a lifted
 // cone moves a tenth of a spacing a step). C_a = 0.03 replaces C_cfl, a measured bound
 // (perf/incompressible, "What bounds the implicit step"). A settled column's velocity noise
-// and pressure error grow with dt (about 0.4 g dt of residual speed), and a 2D column goes
-// unstable near dt = 0.6-0.9 h / sqrt(g H) (measured at two depths and two spacings):
-// the depth sets the bound, not sqrt(h / g). At 0.03 the columns' layers are within 2 %.
+// and pressure error grow with dt (0.25-0.5 g dt of residual speed); a 2D column runs at
+// dt = 0.66 h / sqrt(g H) and goes unstable by 0.93 (measured at two depths and two
+// spacings): the depth sets the bound, not sqrt(h / g). At 0.03 the columns' layers are
+// within 2 %.
 //
 // Two parts: TimeStepMaxima, which the passes of one force evaluation fill (each particle,
 // or each thread's block, observes its values; blocks are merged), and compute_time_step,
