@@ -77,12 +77,13 @@ Problem problem_of(const Particles& p, std::size_t a, const StabilityLimits& lim
                     r2 += r[d] * r[d];
                 }
                 if (walls.depth[k] > 0) {
-                    if (const auto behind =
+                    if (const auto face =
                             behind_first_layer_face<D>(walls, k, r, r2, limits.spacing, support2)) {
+                        const Real behind = *face;
                         behind_a_dummy_face =
                             behind_a_dummy_face ||
-                            (r2<first_layer2&& * behind> margin && *behind < 2 * margin);
-                        held_by_a_dummy_face = held_by_a_dummy_face || *behind <= margin;
+                            (r2 < first_layer2 && behind > margin && behind < 2 * margin);
+                        held_by_a_dummy_face = held_by_a_dummy_face || behind <= margin;
                     }
                 } else if (r2 < nearest) {
                     nearest = r2;
