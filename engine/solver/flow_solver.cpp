@@ -640,11 +640,18 @@ void FlowSolver<D>::step_weakly_compressible() {
 //
 //   1. the rates at t^n with p = 0: every force but pressure, mu_eff, the viscous operator;
 //   2. dt from v^n and those rates (evaluation_time_step, its incompressible rule);
-//   3. v* = v^n + dt (S_e + L v*) by the implicit viscous step (backward Euler), then the
-//      fibre links' implicit step, as the predictor-corrector's velocity updates do;
+//   3. v** = v^n + dt (S_e + a_p(p^n) + L v**) by the implicit viscous step (backward
+//      Euler), then the fibre links' implicit step, as the predictor-corrector's velocity
+//      updates do; v* = v** - dt a_p(p^n);
 //   4. the pressure that makes the state at t^n + dt incompressible, and v^(n+1) = v* +
 //      dt a_p, rho^(n+1) (solver/incompressible_pressure.hpp), warm-started from p^n;
 //   5. x^(n+1) = x^n + dt v^(n+1) (no XSPH).
+// a_p(p^n) (pressure_splitting = incremental; plain: 0) is the last pressure's acceleration
+// at x^n, its ghosts hydrostatic: the viscous solve sees the pressure it works against.
+// Without it, near rest (mu_eff -> mu_0, where the solve damps whatever it sees) each
+// step's pressure push reaches v^(n+1) undamped, and a yield-stress heap creeps at ~g dt
+// (tests/implicit/test_implicit_pressure.cpp; perf/incompressible/README.md). The term
+// leaves a steady creep's discrete balance, -L v / m = S_e + a_p, independent of dt.
 template <int D>
 void FlowSolver<D>::step_incompressible() {
     Particles& p = scene_.fluid;
@@ -672,10 +679,34 @@ void FlowSolver<D>::step_incompressible() {
         });
     }
     const Real dt = dt_;
+    const PressureWalls<D> walls{dummy_neighbours_, scene_.walls, dummy_mass_};
+    const bool incremental = settings_.incremental_pressure;
+    if (incremental) {
+        ScopedPhase timed(phase_times_, Phase::pressure_solve);
+        parallel_over(p.size(), [&](std::size_t a) { p.p[a] = f.rho_start[a]; });
+        std::visit(
+            [&](const auto& w) {
+                incompressible_pressure_.acceleration(p, neighbours_, walls, w, scene_.body_force,
+                                                      settings_.material.density,
+                                                      pressure_predictor_);
+            },
+            kernel_);
+        parallel_over(p.size(), [&](std::size_t a) {
+            for (int d = 0; d < D; ++d) {
+                (*f.dv[d])[a] += pressure_predictor_[d][a];
+            }
+        });
+    }
     update_velocities(dt, "implicit step");
     {
         ScopedPhase timed(phase_times_, Phase::pressure_solve);
-        parallel_over(p.size(), [&](std::size_t a) { p.p[a] = f.rho_start[a]; });
+        parallel_over(p.size(), [&](std::size_t a) {
+            p.p[a] = f.rho_start[a];
+            for (int d = 0; incremental && d < D; ++d) {
+                (*f.dv[d])[a] -= pressure_predictor_[d][a];
+                p.v[d][a] -= dt * pressure_predictor_[d][a];
+            }
+        });
         PressureSolveSettings solve;
         solve.rho0 = settings_.material.density;
         solve.tolerance = settings_.pressure_tolerance;
@@ -684,7 +715,6 @@ void FlowSolver<D>::step_incompressible() {
         solve.laplacian_sum = lattice_sums_[1];
         solve.surface_offset = lattice_sums_[2];
         solve.spacing = settings_.dx;
-        const PressureWalls<D> walls{dummy_neighbours_, scene_.walls, dummy_mass_};
         const PressureSolveResult result = std::visit(
             [&](const auto& w) {
                 return incompressible_pressure_.solve(p, neighbours_, walls, w, scene_.body_force,

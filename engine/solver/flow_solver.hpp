@@ -175,6 +175,7 @@ private:
     // The lattice's kernel and Laplacian sums and surface offset (PressureSolveSettings).
     std::array<Real, 3> lattice_sums_;
     IncompressiblePressure<D> incompressible_pressure_;
+    std::array<AlignedVector<Real>, D> pressure_predictor_; // a_p of p^n, step_incompressible
     PressureSolveStatistics pressure_stats_;
     Real previous_dt_ = 0;
     std::optional<FibreLinkTimeStep> link_time_step_;

@@ -99,6 +99,15 @@ public:
                               const std::array<Real, D>& body_force, Real dt,
                               const PressureSolveSettings& s);
 
+    // The acceleration a (above) of the pressures p.p at the positions p.x, densities p.rho,
+    // the ghosts hydrostatic (no flux through the walls): the implicit step's pressure
+    // predictor (solver/flow_solver.cpp, step_incompressible).
+    template <class Kernel>
+    void acceleration(const Particles& p, const NeighbourList<D>& fluid,
+                      const PressureWalls<D>& walls, const Kernel& w,
+                      const std::array<Real, D>& body_force, Real rho0,
+                      std::array<AlignedVector<Real>, D>& out) const;
+
     // The matrix as ConjugateGradient<1> reads it.
     static constexpr int stride = 1;
     std::size_t size() const { return diagonal_.size(); }
@@ -141,13 +150,55 @@ private:
     static Real ghost_shift(const Particles& p, std::size_t a, const BoundaryParticles& wall,
                             ParticleIndex k, const std::array<Real, D>& r,
                             const std::array<Real, D>& body_force, Real rho0, Real dt) {
-        Real normal_velocity = 0, normal_offset = 0, hydrostatic = 0;
+        Real normal_velocity = 0, normal_offset = 0;
         for (int d = 0; d < D; ++d) {
             normal_velocity += (p.v[d][a] - wall.v[d][k] - dt * body_force[d]) * wall.normal[d][k];
             normal_offset -= r[d] * wall.normal[d][k];
-            hydrostatic -= body_force[d] * r[d];
         }
-        return rho0 * (hydrostatic + normal_velocity * normal_offset / dt);
+        return hydrostatic_shift(r, body_force, rho0) + rho0 * normal_velocity * normal_offset / dt;
+    }
+    static Real hydrostatic_shift(const std::array<Real, D>& r,
+                                  const std::array<Real, D>& body_force, Real rho0) {
+        Real shift = 0;
+        for (int d = 0; d < D; ++d) {
+            shift -= rho0 * body_force[d] * r[d];
+        }
+        return shift;
+    }
+    // a_a (above) of the pressures p.p: gradient(e) is g_ab of fluid entry e, ghost(k, r) the
+    // pressure of a's ghost across dummy k, r = x_a - x_k.
+    template <class Kernel, class Gradient, class Ghost>
+    static std::array<Real, D> acceleration_of(const Particles& p, std::size_t a,
+                                               const NeighbourList<D>& fluid,
+                                               const PressureWalls<D>& walls, const Kernel& w,
+                                               Real rho0, Gradient&& gradient, Ghost&& ghost) {
+        const BoundaryParticles& wall = walls.walls;
+        std::array<Real, D> xa;
+        for (int d = 0; d < D; ++d) {
+            xa[d] = p.x[d][a];
+        }
+        const Real own = p.p[a] / (p.rho[a] * p.rho[a]);
+        std::array<Real, D> acceleration{};
+        for (std::size_t e = fluid.start(a); e != fluid.start(a + 1); ++e) {
+            const ParticleIndex b = fluid.indices()[e];
+            const Real term = p.mass[b] * (own + p.p[b] / (p.rho[b] * p.rho[b]));
+            const std::array<Real, D> g = gradient(e, xa, b);
+            for (int d = 0; d < D; ++d) {
+                acceleration[d] -= term * g[d];
+            }
+        }
+        const auto& dummies = walls.dummies;
+        for (std::size_t e = dummies.start(a); e != dummies.start(a + 1); ++e) {
+            const ParticleIndex k = dummies.indices()[e];
+            const auto [r, r2] = separation(dummies, e, xa, wall.x, k);
+            const Real term = wall.acting[k] * walls.dummy_mass *
+                              (own + std::max(Real(0), ghost(k, r)) / (rho0 * rho0)) *
+                              w.gradient_factor(std::sqrt(r2));
+            for (int d = 0; d < D; ++d) {
+                acceleration[d] -= term * r[d];
+            }
+        }
+        return acceleration;
     }
 
     const NeighbourList<D>* list_ = nullptr;      // the fluid's, for row()
@@ -297,28 +348,18 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
 
     // v^(n+1) = v* + dt a, into velocity_ first: a reads v* of the ghosts.
     parallel(n, [&](std::size_t a) {
-        const auto xa = position(a);
-        const Real own = p.p[a] / (p.rho[a] * p.rho[a]);
-        std::array<Real, D> acceleration{};
-        for (std::size_t e = fluid.start(a); e != fluid.start(a + 1); ++e) {
-            const ParticleIndex b = fluid.indices()[e];
-            const Real term = p.mass[b] * (own + p.p[b] / (p.rho[b] * p.rho[b]));
-            for (int d = 0; d < D; ++d) {
-                acceleration[d] -= term * gradient_[d][e];
-            }
-        }
-        const auto& dummies = walls.dummies;
-        for (std::size_t e = dummies.start(a); e != dummies.start(a + 1); ++e) {
-            const ParticleIndex k = dummies.indices()[e];
-            const auto [r, r2] = separation(dummies, e, xa, wall.x, k);
-            const Real ghost =
-                std::max(Real(0), p.p[a] + ghost_shift(p, a, wall, k, r, body_force, rho0, dt));
-            const Real term = wall.acting[k] * walls.dummy_mass * (own + ghost / (rho0 * rho0)) *
-                              w.gradient_factor(std::sqrt(r2));
-            for (int d = 0; d < D; ++d) {
-                acceleration[d] -= term * r[d];
-            }
-        }
+        const auto acceleration = acceleration_of(
+            p, a, fluid, walls, w, rho0,
+            [&](std::size_t e, const std::array<Real, D>&, ParticleIndex) {
+                std::array<Real, D> g;
+                for (int d = 0; d < D; ++d) {
+                    g[d] = gradient_[d][e];
+                }
+                return g;
+            },
+            [&](ParticleIndex k, const std::array<Real, D>& r) {
+                return p.p[a] + ghost_shift(p, a, wall, k, r, body_force, rho0, dt);
+            });
         for (int d = 0; d < D; ++d) {
             velocity_[d][a] = p.v[d][a] + dt * acceleration[d];
         }
@@ -329,6 +370,35 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
         }
     });
     return result;
+}
+
+template <int D>
+template <class Kernel>
+void IncompressiblePressure<D>::acceleration(const Particles& p, const NeighbourList<D>& fluid,
+                                             const PressureWalls<D>& walls, const Kernel& w,
+                                             const std::array<Real, D>& body_force, Real rho0,
+                                             std::array<AlignedVector<Real>, D>& out) const {
+    for (int d = 0; d < D; ++d) {
+        out[d].resize(p.size());
+    }
+    parallel(p.size(), [&](std::size_t a) {
+        const auto acceleration = acceleration_of(
+            p, a, fluid, walls, w, rho0,
+            [&](std::size_t e, const std::array<Real, D>& xa, ParticleIndex b) {
+                auto [r, r2] = separation(fluid, e, xa, p.x, b);
+                const Real factor = w.gradient_factor(std::sqrt(r2));
+                for (int d = 0; d < D; ++d) {
+                    r[d] *= factor;
+                }
+                return r;
+            },
+            [&](ParticleIndex, const std::array<Real, D>& r) {
+                return p.p[a] + hydrostatic_shift(r, body_force, rho0);
+            });
+        for (int d = 0; d < D; ++d) {
+            out[d][a] = acceleration[d];
+        }
+    });
 }
 
 } // namespace ecc

@@ -83,6 +83,9 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .choice("pressure_solver", d.pressure_solver, {"weakly_compressible", "implicit"},
                 "pressure: the Tait equation of state at the acoustic dt (model.md section 6), "
                 "or the implicit incompressible step at the velocity dt (incompressible.md)")
+        .choice("pressure_splitting", "incremental", {"incremental", "plain"},
+                "implicit pressure: the viscous solve sees the previous step's pressure "
+                "(incremental) or none (plain, first-order splitting)")
         .real("velocity_cfl", 0.4, "", "implicit pressure: dt <= velocity_cfl h / max|v|", 0.01,
               1.0)
         .real("acceleration_cfl", 0.03, "",
@@ -184,6 +187,7 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
     s.pressure_solver = pick<PressureSolver>(
         c.text("pressure_solver"), {{"weakly_compressible", PressureSolver::weakly_compressible},
                                     {"implicit", PressureSolver::implicit}});
+    s.incremental_pressure = c.text("pressure_splitting") == "incremental";
     s.velocity_cfl = c.real("velocity_cfl");
     s.acceleration_cfl = c.real("acceleration_cfl");
     s.dt_max = c.real("dt_max");

@@ -70,8 +70,8 @@ SolverDefaults default_solver_settings(int dimension);
 // wall_velocity_gain, depth_ramp, viscosity_solver, viscous_form, cg_tolerance,
 // cg_max_iterations, cg_max_failures, fibre_link_solver, wall_model, density_diffusion,
 // density_diffusion_delta, wall_slip, wall_yield_stress, wall_slip_coefficient,
-// pressure_solver, velocity_cfl, acceleration_cfl, dt_max, pressure_tolerance,
-// pressure_max_iterations, pressure_max_failures.
+// pressure_solver, pressure_splitting, velocity_cfl, acceleration_cfl, dt_max,
+// pressure_tolerance, pressure_max_iterations, pressure_max_failures.
 void add_solver_parameters(ParameterSchema& schema, const SolverDefaults& defaults);
 
 struct SolverSettings {
@@ -113,6 +113,9 @@ struct SolverSettings {
     int cg_max_iterations = 500; // a solve that has not converged by then has failed
     int cg_max_failures = 10;    // the run stops at this many failed solves
     PressureSolver pressure_solver = PressureSolver::weakly_compressible;
+    // pressure_splitting = incremental: the implicit step's viscous solve sees the pressure
+    // acceleration of p^n (solver/flow_solver.cpp, step_incompressible).
+    bool incremental_pressure = true;
     // With the implicit pressure: dt = min(velocity_cfl h / max|v|, acceleration_cfl
     // sqrt(h / max|a|), dt_max, the moving parts' limit) (incompressible.md, step 5;
     // time/time_step.hpp).

@@ -56,10 +56,13 @@ struct ColumnRun {
 };
 
 template <int D>
-ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end) {
+ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end, Real window) {
     FlowSolver<D> solver(test::dummy_tank<D>(s, width, rows), s);
     const Real height = rows * s.dx;
     const Real top_before = top_height<D>(solver.fluid(), s.dx);
+    const Real rho_g = 1000 * 9.81;
+    std::vector<PressureLayer> layers; // averaged over the last `window` of the run
+    int samples = 0;
     while (solver.time() < t_end) {
         solver.step();
         const auto problem = solver.check_stability();
@@ -67,9 +70,25 @@ ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end) {
         if (problem) {
             break;
         }
+        if (solver.time() >= t_end - window) {
+            // The layers from the floor up; the top one comes and goes (3D).
+            const auto now = hydrostatic_layers<D>(solver.fluid(), s.dx, rho_g, 0);
+            if (layers.empty()) {
+                layers = now;
+            } else {
+                layers.resize(std::min(layers.size(), now.size()));
+                for (std::size_t i = 0; i < layers.size(); ++i) {
+                    layers[i].mean += now[i].mean;
+                    layers[i].expected += now[i].expected;
+                }
+            }
+            ++samples;
+        }
     }
-    const Real rho_g = 1000 * 9.81;
-    const auto layers = hydrostatic_layers<D>(solver.fluid(), s.dx, rho_g, 0);
+    for (PressureLayer& layer : layers) {
+        layer.mean /= samples;
+        layer.expected /= samples;
+    }
     EXPECT_GE(layers.size(), static_cast<std::size_t>(rows - 2));
     ColumnRun run{0, 0, 0, solver.steps()};
     const Real bottom = layers.front().expected;
@@ -84,13 +103,15 @@ ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end) {
     return run;
 }
 
-// 2D, 25 rows at dx = 4 mm in a 10 cm tank, 2 s, the implicit viscous step: measured, the
-// lower half's layers within 1.1 %, the wall row 1.1 %, the top layer 0.06 % of H from where
-// it started, 2,896 steps (the weakly compressible step would take ~19,000: its acoustic dt
+// 2D, 25 rows at dx = 4 mm in a 10 cm tank, 2 s, the implicit viscous step; the layers'
+// pressures averaged over the last 0.5 s (an instant's carry the settled column's noise,
+// ~1 % and varying with dt: perf/incompressible/README.md). Measured: the lower half's
+// layers within 0.13 %, the wall row 0.05 %, the top layer 0.32 % of H from where it
+// started, 2,896 steps (the weakly compressible step would take ~19,000: its acoustic dt
 // for a 10 cm column is 0.2 h / c0 = 105 us).
 TEST(ImplicitPressure, HydrostaticColumn2D) {
     const SolverSettings s = implicit_water(2, 0.004);
-    const ColumnRun run = settle<2>(s, 0.1, 25, 2.0);
+    const ColumnRun run = settle<2>(s, 0.1, 25, 2.0, 0.5);
     EXPECT_LT(run.largest_error, 0.02);
     EXPECT_LT(run.wall_row_error, 0.02);
     EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
@@ -98,11 +119,12 @@ TEST(ImplicitPressure, HydrostaticColumn2D) {
 }
 
 // 3D with the Wendland kernel (as the weakly compressible test), 12 rows at dx = 8 mm,
-// 1.5 s: measured 0.8 %, the wall row 0.1 %, the top 0.29 % of H, 1,430 steps.
+// 1.5 s, averaged likewise: measured 1.5 %, the wall row 0.8 %, the top 0.17 % of H, 1,430
+// steps.
 TEST(ImplicitPressure, HydrostaticColumn3D) {
     SolverSettings s = implicit_water(3, 0.008);
     s.kernel = KernelType::wendland_c2;
-    const ColumnRun run = settle<3>(s, 0.08, 12, 1.5);
+    const ColumnRun run = settle<3>(s, 0.08, 12, 1.5, 0.5);
     EXPECT_LT(run.largest_error, 0.02);
     EXPECT_LT(run.wall_row_error, 0.02);
     EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
@@ -135,6 +157,53 @@ TEST(ImplicitPressure, SameResultOnOneAndTwoThreads) {
     for (std::size_t i = 0; i < one.size(); ++i) {
         ASSERT_EQ(one[i], two[i]) << "value " << i;
     }
+}
+
+// A block of a very viscous liquid (mu = 17,000 Pa s, the Cross fluid's mu_0 near rest),
+// 4 cm wide and high, against the tank's left wall, its right side free: it slumps at
+// ~rho g H^2 / mu ~ 1 mm/s. Returns the mean outward speed of its free side (the particles
+// within dx of it) at t = 0.2 s, the step held at dt.
+Real viscous_block_outward_speed(bool incremental, Real dt) {
+    const Real dx = 0.004;
+    SolverSettings s = implicit_water(2, dx);
+    s.material.plastic_viscosity = 17000;
+    s.incremental_pressure = incremental;
+    s.acceleration_cfl = 1;
+    s.dt_max = dt;
+    FlowSolver<2> solver(test::dummy_tank<2>(s, 0.2, 10, 0.04), s);
+    while (solver.time() < 0.2 - dt / 2) {
+        solver.step();
+        const auto problem = solver.check_stability();
+        EXPECT_FALSE(problem) << "step " << solver.steps() << ": " << problem->detail;
+        if (problem) {
+            break;
+        }
+    }
+    const Particles& p = solver.fluid();
+    const Real side = *std::max_element(p.x[0].begin(), p.x[0].end());
+    Real sum = 0;
+    int count = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+        if (p.x[0][a] > side - dx) {
+            sum += p.v[0][a];
+            ++count;
+        }
+    }
+    return sum / count;
+}
+
+// The pressure splitting (pressure_splitting). With the plain one each step's pressure
+// pushes the free side out after the viscous solve, undamped, so the block creeps faster
+// the longer the step; with the incremental one the viscous solve sees that push, and a
+// steady creep satisfies the discrete Stokes balance at any dt. Measured, the side's speed
+// at dt = 0.25 / 2 ms: incremental 97 / 94 um/s, plain 105 / 320 um/s.
+TEST(ImplicitPressure, IncrementalSplittingKeepsAViscousCreepIndependentOfTheStep) {
+    const Real fine = viscous_block_outward_speed(true, 0.25e-3);
+    const Real coarse = viscous_block_outward_speed(true, 2e-3);
+    const Real plain_coarse = viscous_block_outward_speed(false, 2e-3);
+    EXPECT_GT(fine, 0) << "the block slumps";
+    EXPECT_NEAR(coarse, fine, 0.1 * fine);
+    EXPECT_GT(plain_coarse, 2 * coarse) << "the test no longer tells the splittings apart";
 }
 
 // A solve held to one iteration below an unreachable tolerance fails, and at

@@ -10,9 +10,10 @@ namespace ecc::test {
 
 // `rows` rows at the settings' dx in a tank of width `width`, at the weakly compressible
 // column's density; the lattice fills the tank's cells from the walls (fluid and dummies
-// tile space).
+// tile space). With `fill_width` the fluid fills x < fill_width only (a block against the
+// wall at x = 0, its other side free).
 template <int D>
-FlowScene<D> dummy_tank(const SolverSettings& s, Real width, int rows) {
+FlowScene<D> dummy_tank(const SolverSettings& s, Real width, int rows, Real fill_width = 0) {
     const Real dx = s.dx, surface = rows * dx;
     FlowScene<D> scene;
     scene.fill_height = surface;
@@ -20,6 +21,9 @@ FlowScene<D> dummy_tank(const SolverSettings& s, Real width, int rows) {
     std::array<Real, D> lower{}, upper;
     upper.fill(width);
     upper[D - 1] = surface;
+    if (fill_width > 0) {
+        upper[0] = fill_width;
+    }
     add_lattice_fill<D>(scene.fluid, lower, upper, dx, surface, eos, 9.81);
     Vec3 box_upper{width, width, width};
     box_upper[D - 1] = 1.5 * surface;
