@@ -83,9 +83,9 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .choice("pressure_solver", d.pressure_solver, {"weakly_compressible", "implicit"},
                 "pressure: the Tait equation of state at the acoustic dt (model.md section 6), "
                 "or the implicit incompressible step at the velocity dt (incompressible.md)")
-        .choice("pressure_splitting", "incremental", {"incremental", "plain"},
-                "implicit pressure: the viscous solve sees the previous step's pressure "
-                "(incremental) or none (plain, first-order splitting)")
+        .choice("pressure_splitting", "plain", {"plain", "incremental"},
+                "implicit pressure: the viscous solve sees no pressure (plain, first-order "
+                "splitting) or the previous step's (incremental)")
         .real("velocity_cfl", 0.4, "", "implicit pressure: dt <= velocity_cfl h / max|v|", 0.01,
               1.0)
         .real("acceleration_cfl", 0.03, "",

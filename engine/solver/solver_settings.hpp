@@ -115,7 +115,7 @@ struct SolverSettings {
     PressureSolver pressure_solver = PressureSolver::weakly_compressible;
     // pressure_splitting = incremental: the implicit step's viscous solve sees the pressure
     // acceleration of p^n (solver/flow_solver.cpp, step_incompressible).
-    bool incremental_pressure = true;
+    bool incremental_pressure = false;
     // With the implicit pressure: dt = min(velocity_cfl h / max|v|, acceleration_cfl
     // sqrt(h / max|a|), dt_max, the moving parts' limit) (incompressible.md, step 5;
     // time/time_step.hpp).

@@ -105,10 +105,11 @@ ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end, Real
 
 // 2D, 25 rows at dx = 4 mm in a 10 cm tank, 2 s, the implicit viscous step; the layers'
 // pressures averaged over the last 0.5 s (an instant's carry the settled column's noise,
-// ~1 % and varying with dt: perf/incompressible/README.md). Measured: the lower half's
-// layers within 0.13 %, the wall row 0.05 %, the top layer 0.32 % of H from where it
+// ~1-3 % and varying with dt: perf/incompressible/README.md). Measured: the lower half's
+// layers within 1.1 %, the wall row 1.1 %, the top layer 0.06 % of H from where it
 // started, 2,896 steps (the weakly compressible step would take ~19,000: its acoustic dt
-// for a 10 cm column is 0.2 h / c0 = 105 us).
+// for a 10 cm column is 0.2 h / c0 = 105 us). With pressure_splitting = incremental:
+// 0.13 %, 0.05 %, 0.32 %.
 TEST(ImplicitPressure, HydrostaticColumn2D) {
     const SolverSettings s = implicit_water(2, 0.004);
     const ColumnRun run = settle<2>(s, 0.1, 25, 2.0, 0.5);
@@ -119,8 +120,8 @@ TEST(ImplicitPressure, HydrostaticColumn2D) {
 }
 
 // 3D with the Wendland kernel (as the weakly compressible test), 12 rows at dx = 8 mm,
-// 1.5 s, averaged likewise: measured 1.5 %, the wall row 0.8 %, the top 0.17 % of H, 1,430
-// steps.
+// 1.5 s, averaged likewise: measured 1.2 %, the wall row 0.2 %, the top 0.28 % of H, 1,430
+// steps (incremental: 1.5 %, 0.8 %, 0.17 %).
 TEST(ImplicitPressure, HydrostaticColumn3D) {
     SolverSettings s = implicit_water(3, 0.008);
     s.kernel = KernelType::wendland_c2;
