@@ -681,9 +681,12 @@ void FlowSolver<D>::step_incompressible() {
     const Real dt = dt_;
     const PressureWalls<D> walls{dummy_neighbours_, scene_.walls, dummy_mass_};
     const bool incremental = settings_.incremental_pressure;
-    if (incremental) {
+    {
         ScopedPhase timed(phase_times_, Phase::pressure_solve);
         parallel_over(p.size(), [&](std::size_t a) { p.p[a] = f.rho_start[a]; });
+    }
+    if (incremental) {
+        ScopedPhase timed(phase_times_, Phase::pressure_solve);
         std::visit(
             [&](const auto& w) {
                 incompressible_pressure_.acceleration(p, neighbours_, walls, w, scene_.body_force,
@@ -698,15 +701,17 @@ void FlowSolver<D>::step_incompressible() {
         });
     }
     update_velocities(dt, "implicit step");
-    {
+    if (incremental) {
         ScopedPhase timed(phase_times_, Phase::pressure_solve);
         parallel_over(p.size(), [&](std::size_t a) {
-            p.p[a] = f.rho_start[a];
-            for (int d = 0; incremental && d < D; ++d) {
+            for (int d = 0; d < D; ++d) {
                 (*f.dv[d])[a] -= pressure_predictor_[d][a];
                 p.v[d][a] -= dt * pressure_predictor_[d][a];
             }
         });
+    }
+    {
+        ScopedPhase timed(phase_times_, Phase::pressure_solve);
         PressureSolveSettings solve;
         solve.rho0 = settings_.material.density;
         solve.tolerance = settings_.pressure_tolerance;
