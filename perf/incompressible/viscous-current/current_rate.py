@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""The viscous gravity current's records against Huppert's late-time law (1982).
+
+For each run directory given (its monitors.csv and summary.json): the rate of x_N^5
+(x_N = spread / 2) fitted over t = 5-10 s, as a fraction of 1.411^5 g A^3 / (3 nu), A the
+fill's area each side (mortar particles x dx^2 / 2). Draws each run's x_N(t) and the
+law's point release at t = 0 (the last run's A) into current.png.
+
+  current_rate.py RUN_DIR... (each holds config.toml, monitors.csv and summary.json)
+"""
+import csv, json, re, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+G = 9.81
+
+
+def key(config, name):
+    m = re.search(rf"^{name} = '?([^'\s#]+)", config, re.M)
+    return m.group(1) if m else None
+
+
+fig, ax = plt.subplots(figsize=(7, 4.5))
+print("| run | dx | step | rate / law | x_N at 10 s |")
+print("|---|---|---|---|---|")
+for run in sys.argv[1:]:
+    config = open(f"{run}/config.toml").read()
+    dx, mu, rho = (float(key(config, k)) for k in ("dx", "mu_B", "rho0"))
+    step = key(config, "pressure_solver")
+    if step == "implicit":
+        step += " " + key(config, "pressure_splitting")
+    area = json.load(open(f"{run}/summary.json"))["particles"]["mortar"] * dx * dx / 2
+    law = 1.411**5 * G * area**3 / (3 * mu / rho)
+    rows = list(csv.DictReader(open(f"{run}/monitors.csv")))
+    t = np.array([float(r["time_s"]) for r in rows])
+    x = np.array([float(r["spread_m"]) / 2 for r in rows])
+    late = t >= 5 - 1e-6
+    rate, c = np.polyfit(t[late], x[late] ** 5, 1)
+    name = run.rstrip("/").split("/")[-1]
+    print(f"| `{name}` | {dx * 1000:g} mm | {step} | {rate / law:.3f} | {x[-1] * 100:.2f} cm |")
+    ax.plot(t, x * 100, label=f"{name} ({rate / law:.2f})")
+tt = np.linspace(0.01, 10, 200)
+ax.plot(tt, 100 * 1.411 * (G * area**3 * tt / (3 * mu / rho)) ** 0.2, "k--",
+        label="Huppert, point release (last run's A)")
+ax.set_xlabel("t [s]")
+ax.set_ylabel("front x_N [cm]")
+ax.set_title("Viscous current, mu = 200 Pa s: x_N (rate of x_N^5 over the law's)")
+ax.legend(fontsize=7)
+ax.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig("current.png", dpi=110)

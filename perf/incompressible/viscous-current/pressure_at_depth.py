@@ -1,0 +1,27 @@
+#!/usr/bin/python3
+"""The pressure at the plate against the hydrostatic one, along the current.
+
+At the snapshot nearest T: for columns 3 dx wide starting at each x, the mean pressure of
+the particles deeper than 6 dx below the column's top (its highest particle + dx / 2),
+over the mean of rho0 g (top - z).
+
+  pressure_at_depth.py RUN_DIR T X...
+"""
+import sys
+import numpy as np
+
+from snapshot import key, nearest
+
+run, t = sys.argv[1], float(sys.argv[2])
+dx, rho0 = key(run, "dx"), key(run, "rho0")
+time, snap = nearest(run, t)
+fluid = snap["type"] == 0
+x, z = np.abs(snap["Points"][fluid][:, 0]), snap["Points"][fluid][:, 1]
+p = snap["pressure"][fluid]
+cells = []
+for x0 in map(float, sys.argv[3:]):
+    column = (x >= x0) & (x < x0 + 3 * dx)
+    top = z[column].max() + dx / 2
+    deep = column & (top - z >= 6 * dx)
+    cells.append(f"x {x0:.2f}: {p[deep].mean() / (rho0 * 9.81 * (top - z[deep])).mean():.3f}")
+print(f"{run} at {time:.2f} s: " + ", ".join(cells))
