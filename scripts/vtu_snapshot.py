@@ -29,6 +29,12 @@ def snapshot_times(run_dir):
     return [(float(d.get("timestep")), run_dir / d.get("file")) for d in root.iter("DataSet")]
 
 
+def nearest_snapshot(run_dir, t):
+    """(time_s, Snapshot) of the run's snapshot nearest t."""
+    time, path = min(snapshot_times(run_dir), key=lambda s: abs(s[0] - t))
+    return time, read_snapshot(path)
+
+
 def read_snapshot(path):
     data = Path(path).read_bytes()
     start = data.find(MARKER)

@@ -8,7 +8,7 @@ law's point release at t = 0 (the last run's A) into current.png.
 
   current_rate.py RUN_DIR... (each holds config.toml, monitors.csv and summary.json)
 """
-import csv, json, re, sys
+import csv, json, sys, tomllib
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -16,21 +16,15 @@ import numpy as np
 
 G = 9.81
 
-
-def key(config, name):
-    m = re.search(rf"^{name} = '?([^'\s#]+)", config, re.M)
-    return m.group(1) if m else None
-
-
 fig, ax = plt.subplots(figsize=(7, 4.5))
 print("| run | dx | step | rate / law | x_N at 10 s |")
 print("|---|---|---|---|---|")
 for run in sys.argv[1:]:
-    config = open(f"{run}/config.toml").read()
-    dx, mu, rho = (float(key(config, k)) for k in ("dx", "mu_B", "rho0"))
-    step = key(config, "pressure_solver")
+    config = tomllib.load(open(f"{run}/config.toml", "rb"))
+    dx, mu, rho = config["dx"], config["mu_B"], config["rho0"]
+    step = config["pressure_solver"]
     if step == "implicit":
-        step += " " + key(config, "pressure_splitting")
+        step += " " + config["pressure_splitting"]
     area = json.load(open(f"{run}/summary.json"))["particles"]["mortar"] * dx * dx / 2
     law = 1.411**5 * G * area**3 / (3 * mu / rho)
     rows = list(csv.DictReader(open(f"{run}/monitors.csv")))

@@ -8,18 +8,24 @@ to t_end, and prints the front's advance beside the run's (x_N = spread / 2).
 
   lubrication_from_state.py RUN_DIR T_START T_END
 """
-import csv, sys
+import csv
+import sys
+import tomllib
+from pathlib import Path
+
 import numpy as np
 
-from snapshot import key, nearest
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "scripts"))
+from vtu_snapshot import nearest_snapshot  # noqa: E402
 
 G = 9.81
 
 
 run, t_start, t_end = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
-dx, nu = key(run, "dx"), key(run, "mu_B") / key(run, "rho0")
-t0, snap = nearest(run, t_start)
-x = np.abs(snap["Points"][snap["type"] == 0][:, 0])
+config = tomllib.load(open(f"{run}/config.toml", "rb"))
+dx, nu = config["dx"], config["mu_B"] / config["rho0"]
+t0, snap = nearest_snapshot(run, t_start)
+x = np.abs(snap.points[snap.point_data["type"] == 0][:, 0])
 
 cells, length = 600, 0.6
 width = length / cells

@@ -8,16 +8,21 @@ over the mean of rho0 g (top - z).
   pressure_at_depth.py RUN_DIR T X...
 """
 import sys
+import tomllib
+from pathlib import Path
+
 import numpy as np
 
-from snapshot import key, nearest
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "scripts"))
+from vtu_snapshot import nearest_snapshot  # noqa: E402
 
 run, t = sys.argv[1], float(sys.argv[2])
-dx, rho0 = key(run, "dx"), key(run, "rho0")
-time, snap = nearest(run, t)
-fluid = snap["type"] == 0
-x, z = np.abs(snap["Points"][fluid][:, 0]), snap["Points"][fluid][:, 1]
-p = snap["pressure"][fluid]
+config = tomllib.load(open(f"{run}/config.toml", "rb"))
+dx, rho0 = config["dx"], config["rho0"]
+time, snap = nearest_snapshot(run, t)
+fluid = snap.point_data["type"] == 0
+x, z = np.abs(snap.points[fluid][:, 0]), snap.points[fluid][:, 1]
+p = snap.point_data["pressure"][fluid]
 cells = []
 for x0 in map(float, sys.argv[3:]):
     column = (x >= x0) & (x < x0 + 3 * dx)
