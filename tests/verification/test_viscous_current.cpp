@@ -17,8 +17,8 @@
 // depth), is held to 10 % of the law: measured 0.964 of it (0.996 at dx = 4 mm). The 10 %
 // is the front's discreteness (x_N moves in steps of a few mm, 5x that in x_N^5) and the
 // thin layer's resolution, which at 8 mm the rate still shows. The weakly compressible
-// step is not held to it: it runs 1.19 / 1.10 of the law at dx = 8 / 4 mm (coef_c 20 / 10),
-// 1.53 at 4 mm without XSPH (perf/incompressible/README.md, "A yardstick").
+// step is not held to it here: it converges more slowly, 1.19 / 1.10 / 0.98 of the law at
+// dx = 8 / 4 / 2 mm (perf/incompressible/README.md, "A yardstick").
 #include <cmath>
 #include <vector>
 
