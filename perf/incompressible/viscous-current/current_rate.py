@@ -31,7 +31,7 @@ for run in sys.argv[1:]:
     t = np.array([float(r["time_s"]) for r in rows])
     x = np.array([float(r["spread_m"]) / 2 for r in rows])
     late = t >= 5 - 1e-6
-    rate, c = np.polyfit(t[late], x[late] ** 5, 1)
+    rate, _ = np.polyfit(t[late], x[late] ** 5, 1)
     name = run.rstrip("/").split("/")[-1]
     print(f"| `{name}` | {dx * 1000:g} mm | {step} | {rate / law:.3f} | {x[-1] * 100:.2f} cm |")
     ax.plot(t, x * 100, label=f"{name} ({rate / law:.2f})")

@@ -20,7 +20,6 @@ from vtu_snapshot import nearest_snapshot  # noqa: E402
 
 G = 9.81
 
-
 run, t_start, t_end = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 config = tomllib.load(open(f"{run}/config.toml", "rb"))
 dx, nu = config["dx"], config["mu_B"] / config["rho0"]
