@@ -8,11 +8,15 @@ law's point release at t = 0 (the last run's A) into current.png.
 
   current_rate.py RUN_DIR... (each holds config.toml, monitors.csv and summary.json)
 """
-import csv, json, sys, tomllib
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+import json
+import sys
+import tomllib
+from pathlib import Path
+
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "scripts"))
+from plot_support import plt, read_columns  # noqa: E402
 
 G = 9.81
 
@@ -27,9 +31,9 @@ for run in sys.argv[1:]:
         step += " " + config["pressure_splitting"]
     area = json.load(open(f"{run}/summary.json"))["particles"]["mortar"] * dx * dx / 2
     law = 1.411**5 * G * area**3 / (3 * mu / rho)
-    rows = list(csv.DictReader(open(f"{run}/monitors.csv")))
-    t = np.array([float(r["time_s"]) for r in rows])
-    x = np.array([float(r["spread_m"]) / 2 for r in rows])
+    monitors = read_columns(f"{run}/monitors.csv")
+    t = np.array(monitors["time_s"])
+    x = np.array(monitors["spread_m"]) / 2
     late = t >= 5 - 1e-6
     rate, _ = np.polyfit(t[late], x[late] ** 5, 1)
     name = run.rstrip("/").split("/")[-1]

@@ -8,7 +8,6 @@ to t_end, and prints the front's advance beside the run's (x_N = spread / 2).
 
   lubrication_from_state.py RUN_DIR T_START T_END
 """
-import csv
 import sys
 import tomllib
 from pathlib import Path
@@ -16,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "scripts"))
+from plot_support import read_columns  # noqa: E402
 from vtu_snapshot import nearest_snapshot  # noqa: E402
 
 G = 9.81
@@ -42,11 +42,12 @@ def front(h):
     return xc[wet[-1]] + width / 2
 
 
-rows = list(csv.DictReader(open(f"{run}/monitors.csv")))
+monitors = read_columns(f"{run}/monitors.csv")
 
 
 def run_front(t):
-    return float(min(rows, key=lambda r: abs(float(r["time_s"]) - t))["spread_m"]) / 2
+    row = int(np.argmin(np.abs(np.array(monitors["time_s"]) - t)))
+    return monitors["spread_m"][row] / 2
 
 
 start_lub, start_run = front(h), run_front(t0)

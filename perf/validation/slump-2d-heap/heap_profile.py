@@ -9,19 +9,15 @@ tau_B and A. Draws heap.png: the spreads against time, and the last depths.
 
   heap_profile.py RUN_DIR...
 """
-import csv
 import json
 import sys
 import tomllib
 from pathlib import Path
 
-import matplotlib
 import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
 sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "scripts"))
+from plot_support import plt, read_columns  # noqa: E402
 from vtu_snapshot import nearest_snapshot  # noqa: E402
 
 G = 9.81
@@ -41,9 +37,9 @@ for run in sys.argv[1:]:
     spread = summary["indices"]["spread_m"]
     cells = " ".join(f"{100 * h:.1f}" for h in depth)
     print(f"| `{Path(run).name}` | {time:.1f} s | {100 * spread:.1f} cm | {cells} |")
-    rows = list(csv.DictReader(open(f"{run}/monitors.csv")))
-    line = in_time.plot([float(r["time_s"]) for r in rows],
-                        [100 * float(r["spread_m"]) for r in rows], label=Path(run).name)[0]
+    monitors = read_columns(f"{run}/monitors.csv")
+    line = in_time.plot(monitors["time_s"], 100 * np.array(monitors["spread_m"]),
+                        label=Path(run).name)[0]
     in_x.step(100 * edges[:-1], 100 * depth, where="post", color=line.get_color())
 radius = (3 * area / (4 * np.sqrt(2 * tau / (rho0 * G)))) ** (2 / 3)
 centres = 0.5 * (edges[1:] + edges[:-1])
