@@ -146,6 +146,52 @@ lattice_sums(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& kern
         kernel);
 }
 
+// WallCompression (incompressible_pressure.hpp) for this run's kernel: a flat wall of
+// `layers` dummy layers at depths (k + 1/2) dx behind its face, its columns on the
+// particle's lattice.
+template <int D>
+WallCompression
+flat_wall_compression(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& kernel,
+                      Real dx, int layers) {
+    return std::visit(
+        [dx, layers](const auto& w) {
+            const int reach = static_cast<int>(std::ceil(w.support_radius() / dx));
+            auto wall_sum = [&](Real face_distance) { // S_w(f)
+                Real sum = 0;
+                std::array<int, D - 1> j;
+                j.fill(-reach);
+                while (true) {
+                    Real along2 = 0;
+                    for (int d = 0; d < D - 1; ++d) {
+                        along2 += Real(j[d] * j[d]) * dx * dx;
+                    }
+                    for (int k = 0; k < layers; ++k) {
+                        const Real normal = face_distance + (k + 0.5) * dx;
+                        sum += w.value(std::sqrt(normal * normal + along2));
+                    }
+                    int d = 0;
+                    while (d < D - 1 && ++j[d] > reach) {
+                        j[d] = -reach;
+                        ++d;
+                    }
+                    if (d == D - 1) {
+                        break;
+                    }
+                }
+                return sum * std::pow(dx, D);
+            };
+            WallCompression c;
+            c.spacing = dx;
+            c.step = 1.5 * dx / (WallCompression::points - 1);
+            const Real at_rest = wall_sum(0.5 * dx);
+            for (int i = 0; i < WallCompression::points; ++i) {
+                c.excess[i] = std::max(Real(0), wall_sum(0.5 * dx - i * c.step) - at_rest);
+            }
+            return c;
+        },
+        kernel);
+}
+
 // Moves positions on periodic axes into [lower, upper), and `companion` (the step's start
 // positions, or nothing) by the same whole periods, so that x - companion is unchanged.
 template <int D>
@@ -196,7 +242,9 @@ FlowSolver<D>::FlowSolver(FlowScene<D> scene, const SolverSettings& settings)
       wall_reach_(models_.wall.reach(scene_.walls)),
       dummy_mass_(settings.material.density * std::pow(settings.dx, D)),
       diffusion_(density_diffusion<D>(settings, models_.eos, scene_.body_force)),
-      lattice_sums_(lattice_sums<D>(kernel_, settings.dx)) {
+      lattice_sums_(lattice_sums<D>(kernel_, settings.dx)),
+      wall_compression_(flat_wall_compression<D>(kernel_, settings.dx,
+                                                 dummy_layer_count(settings.h, settings.dx))) {
     // The passes for this run's kernel, correction and viscous term, instantiated once.
     std::visit(
         [&](const auto& w) {
@@ -720,6 +768,7 @@ void FlowSolver<D>::step_incompressible() {
         solve.laplacian_sum = lattice_sums_[1];
         solve.surface_offset = lattice_sums_[2];
         solve.spacing = settings_.dx;
+        solve.wall_compression = wall_compression_;
         const PressureSolveResult result = std::visit(
             [&](const auto& w) {
                 return incompressible_pressure_.solve(p, neighbours_, walls, w, scene_.body_force,

@@ -174,6 +174,7 @@ private:
     ViscousSolveStatistics viscous_stats_;
     // The lattice's kernel and Laplacian sums and surface offset (PressureSolveSettings).
     std::array<Real, 3> lattice_sums_;
+    WallCompression wall_compression_; // the implicit pressure's, of this kernel and dx
     IncompressiblePressure<D> incompressible_pressure_;
     std::array<AlignedVector<Real>, D> pressure_predictor_; // a_p of p^n, step_incompressible
     PressureSolveStatistics pressure_stats_;

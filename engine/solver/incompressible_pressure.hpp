@@ -6,7 +6,8 @@
 //
 // Given the velocities v* predicted from every force but pressure, at the positions x^n:
 //
-//   rho_a  = ( sum_b m_b W_ab + sum_k m_k W_ak ) / S_0            (summation density)
+//   rho_a  = ( sum_b m_b W_ab + min(sum_k m_k W_ak, deficit_a + rho0 E(f_a)) ) / S_0
+//            (summation density; deficit_a = max(0, rho0 S_0 - sum_b m_b W_ab))
 //   rho*_a = max(rho0, rho_a + dt sum_b m_b (v*_a - v*_b) . g_ab)
 //   sum_b c_ab (p_a - p_b) + sum_k c_ak (p_a - p_ak) + c_air,a p_a
 //                                                   = m_a (rho*_a - rho0) / (rho0 dt^2)
@@ -14,7 +15,8 @@
 //
 // over fluid (and fibre) neighbours b and dummies k (rho0, m_k = rho0 dx^D times `acting`),
 // g_ab = grad_a W_ab = F_ab r_ab the plain kernel gradient, S_0 the kernel's sum over the
-// initial lattice (so that rho = rho0 there).
+// initial lattice (so that rho = rho0 there), E(f) the excess WallCompression tabulates, f_a
+// a's distance in front of its nearest first-layer dummy's face.
 // - The Laplacian is the compact one: IISPH's and DFSPH's wide one, D.G, lets rows 1 and 2
 //   of a settled column take the same pressure, 3 % off (measured, perf/incompressible).
 // - The density is the summation's: a continuity density accumulates an odd-even error
@@ -47,6 +49,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 #include <tbb/blocked_range.h>
@@ -61,6 +64,29 @@
 
 namespace ecc {
 
+// How much more of a particle's kernel sum a flat dummy wall supplies once the particle is
+// nearer its face than the lattice's dx / 2: S_w(f) - S_w(dx / 2), S_w(f) = dx^D sum_k W over
+// the wall's lattice (its layers, the particle above one of its columns), f the particle's
+// distance in front of the face. Tabulated from f = dx / 2 (0) down to f = -dx (deeper is a
+// crossed wall: solver/stability_check.hpp), linear between; 0 at f >= dx / 2.
+struct WallCompression {
+    static constexpr int points = 33;
+    std::array<Real, points> excess{}; // at f = dx / 2 - i step
+    Real step = 0;                     // 1.5 dx / (points - 1)
+    Real spacing = 0;                  // dx
+    Real at(Real face_distance) const {
+        const Real i = (0.5 * spacing - face_distance) / step;
+        if (!(i > 0)) {
+            return 0;
+        }
+        if (i >= points - 1) {
+            return excess[points - 1];
+        }
+        const int j = static_cast<int>(i);
+        return excess[j] + (i - j) * (excess[j + 1] - excess[j]);
+    }
+};
+
 struct PressureSolveSettings {
     Real rho0 = 1000;
     Real tolerance = 1e-3; // root mean square relative density error to reach
@@ -72,6 +98,7 @@ struct PressureSolveSettings {
     // centroid (weights as laplacian_sum's) to its free surface, half a spacing above it.
     Real surface_offset = 0;
     Real spacing = 0; // dx
+    WallCompression wall_compression;
 };
 
 struct PressureSolveResult {
@@ -237,11 +264,16 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
     };
 
     // The pair gradients and the summation density: over the mortar (a fibre particle is a
-    // tracer of no volume: the cases add fibres to a full mortar lattice) and the dummies,
-    // which may complete a's support but not press it (a corner's two walls overlap).
+    // tracer of no volume: the cases add fibres to a full mortar lattice) and the dummies.
+    // The dummies may complete a's support, and press it beyond only by as much as a flat
+    // wall would once a is nearer than dx / 2 to the face of its nearest first-layer dummy
+    // (s.wall_compression): an extruded solid fills its convex edges twice, so an uncapped
+    // sum presses the fluid there; capped at the support, a particle pressed into a wall
+    // (a U-box bar, between a ring's dummies) met no pressure and stayed there (measured).
     parallel(n, [&](std::size_t a) {
         const auto xa = position(a);
         Real density = 0, wall_density = 0;
+        Real nearest2 = std::numeric_limits<Real>::max(), face_distance = s.spacing;
         for (std::size_t e = fluid.start(a); e != fluid.start(a + 1); ++e) {
             const ParticleIndex b = fluid.indices()[e];
             const auto [r, r2] = separation(fluid, e, xa, p.x, b);
@@ -259,10 +291,17 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
             const ParticleIndex k = dummies.indices()[e];
             const auto [r, r2] = separation(dummies, e, xa, wall.x, k);
             wall_density += wall.acting[k] * walls.dummy_mass * w.value(std::sqrt(r2));
+            if (wall.acting[k] != 0 && wall.depth[k] < s.spacing && r2 < nearest2) {
+                nearest2 = r2;
+                face_distance = -wall.depth[k];
+                for (int d = 0; d < D; ++d) {
+                    face_distance += r[d] * wall.normal[d][k];
+                }
+            }
         }
-        const Real full = rho0 * s.kernel_sum;
-        summation_[a] =
-            (density + std::min(wall_density, std::max(Real(0), full - density))) / s.kernel_sum;
+        const Real deficit = std::max(Real(0), rho0 * s.kernel_sum - density);
+        const Real pressed = rho0 * s.wall_compression.at(face_distance);
+        summation_[a] = (density + std::min(wall_density, deficit + pressed)) / s.kernel_sum;
     });
     parallel(n, [&](std::size_t a) { p.rho[a] = std::max(rho0, summation_[a]); });
 

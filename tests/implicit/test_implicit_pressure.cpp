@@ -109,7 +109,7 @@ ColumnRun settle(const SolverSettings& s, Real width, int rows, Real t_end, Real
 // layers within 1.1 %, the wall row 1.1 %, the top layer 0.06 % of H from where it
 // started, 2,896 steps (the weakly compressible step would take ~19,000: its acoustic dt
 // for a 10 cm column is 0.2 h / c0 = 105 us). With pressure_splitting = incremental:
-// 0.13 %, 0.05 %, 0.32 %.
+// 0.14 %, 0.03 %, 0.33 %.
 TEST(ImplicitPressure, HydrostaticColumn2D) {
     const SolverSettings s = implicit_water(2, 0.004);
     const ColumnRun run = settle<2>(s, 0.1, 25, 2.0, 0.5);
@@ -120,8 +120,8 @@ TEST(ImplicitPressure, HydrostaticColumn2D) {
 }
 
 // 3D with the Wendland kernel (as the weakly compressible test), 12 rows at dx = 8 mm,
-// 1.5 s, averaged likewise: measured 1.2 %, the wall row 0.2 %, the top 0.28 % of H, 1,430
-// steps (incremental: 1.5 %, 0.8 %, 0.17 %).
+// 1.5 s, averaged likewise: measured 1.1 %, the wall row 0.15 %, the top 0.28 % of H, 1,430
+// steps (incremental: 1.5 %, 0.8 %, 0.25 %).
 TEST(ImplicitPressure, HydrostaticColumn3D) {
     SolverSettings s = implicit_water(3, 0.008);
     s.kernel = KernelType::wendland_c2;
@@ -205,6 +205,38 @@ TEST(ImplicitPressure, IncrementalSplittingKeepsAViscousCreepIndependentOfTheSte
     EXPECT_GT(fine, 0) << "the block slumps";
     EXPECT_NEAR(coarse, fine, 0.1 * fine);
     EXPECT_GT(plain_coarse, 2 * coarse) << "the test no longer tells the splittings apart";
+}
+
+// A particle pushed behind the floor's face, 0.3 dx (the lattice's rows stand dx / 2 in
+// front of it; at dx / 2 behind it the particle would lose the dummies), is back in front
+// of it within 0.05 s: the dummies press it as a flat wall would
+// (incompressible_pressure.hpp, WallCompression). Were they only to complete its support,
+// it would be pushed out by the pressure's gradient alone, and in a U-box bar, between a
+// ring's dummies, it stayed (perf/incompressible/README.md). Measured 50 ms later: 0.31 dx
+// in front of the face (capped at the support: still 0.07 dx behind it).
+TEST(ImplicitPressure, AParticlePushedBehindTheFloorsFaceComesBackOut) {
+    const Real dx = 0.004;
+    const SolverSettings s = implicit_water(2, dx);
+    FlowScene<2> scene = test::dummy_tank<2>(s, 0.1, 10);
+    std::size_t pushed = 0;
+    for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+        const Real x = scene.fluid.x[0][a], z = scene.fluid.x[1][a];
+        if (z < dx && std::abs(x - 0.05) < std::abs(scene.fluid.x[0][pushed] - 0.05)) {
+            pushed = a;
+        }
+    }
+    ASSERT_NEAR(scene.fluid.x[1][pushed], dx / 2, 1e-12);
+    scene.fluid.x[1][pushed] = -0.3 * dx;
+    const auto id = scene.fluid.id[pushed];
+    FlowSolver<2> solver(std::move(scene), s);
+    while (solver.time() < 0.05) {
+        solver.step();
+        const auto problem = solver.check_stability();
+        ASSERT_FALSE(problem) << problem->detail;
+    }
+    const Particles& p = solver.fluid();
+    const auto at = std::find(p.id.begin(), p.id.end(), id) - p.id.begin();
+    EXPECT_GT(p.x[1][at], 0.25 * dx);
 }
 
 // A solve held to one iteration below an unreachable tolerance fails, and at
