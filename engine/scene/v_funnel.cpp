@@ -12,6 +12,30 @@ void append(std::vector<BoundarySample>& to, const std::vector<BoundarySample>& 
     to.insert(to.end(), from.begin(), from.end());
 }
 
+// The side walls' surface samples (normals along x) continued past the front and back
+// faces (y = -yd, yd), edge row by edge row at the walls' row spacing `step`, `rows` rows:
+// extruded, they fill the wedge behind both a face and a side wall, which the faces' own
+// layers (extruded along y, inside the funnel's outline) leave empty. Without it a particle
+// pressed into the corner where a face meets a side wall lacks the wedge's support and
+// is pushed on into it: two V-funnel runs with the interface law stopped so, at 0.55 and
+// 0.80 s (perf/validation/vfunnel-dummy-walls).
+std::vector<BoundarySample> past_the_faces(const std::vector<BoundarySample>& side_walls, Real yd,
+                                           Real step, int rows) {
+    std::vector<BoundarySample> out;
+    for (const BoundarySample& s : side_walls) {
+        if (std::abs(std::abs(s.position[1]) - yd) > 1e-9) {
+            continue;
+        }
+        const Real outward = s.position[1] > 0 ? 1 : -1;
+        for (int j = 1; j <= rows; ++j) {
+            BoundarySample copy = s;
+            copy.position[1] += outward * j * step;
+            out.push_back(copy);
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 SceneGeometry<3> v_funnel_geometry(const VFunnel& f, Real dx) {
@@ -29,14 +53,23 @@ SceneGeometry<3> v_funnel_geometry(const VFunnel& f, Real dx) {
                                                       {-wo, y, z_neck}},
                                                      dx, {0, -y, 0}));
     }
+    std::vector<BoundarySample> side_walls;
     for (const Real side : {-1.0, 1.0}) { // tapering walls and outlet walls, fluid toward x = 0
-        append(funnel.samples,
+        append(side_walls,
                sample_rectangle({side * wo, -yd, z_neck}, {side * (wt - wo), 0, f.taper_height},
                                 {0, f.depth, 0}, dx, {-side, 0, 0}));
-        append(funnel.samples,
+        append(side_walls,
                sample_axis_aligned_rectangle(0, side > 0 ? -1 : 1, {side * wo, -yd, z_lid},
                                              {side * wo, yd, z_neck}, dx));
     }
+    append(funnel.samples, side_walls);
+    funnel.dummies = [=, own = funnel.samples](int layers) {
+        const Real step = f.depth / sample_intervals(f.depth, dx); // the side walls' rows
+        const int rows = static_cast<int>(std::ceil(layers * dx / step - 1e-9));
+        std::vector<BoundarySample> surface = own;
+        append(surface, past_the_faces(side_walls, yd, step, rows));
+        return dummy_layers(surface, dx, layers);
+    };
     PartSamples lid{"lid", f.lid.schedule({0, 0, -1}, 4 * dx),
                     sample_axis_aligned_rectangle(2, 1, {-wo, -yd, z_lid}, {wo, yd, z_lid}, dx)};
     const Real cl = 0.5 * f.container_length, cw = 0.5 * f.container_width;

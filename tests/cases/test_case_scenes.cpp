@@ -2,8 +2,10 @@
 // resolution without running: their mortar and fibre counts against the source study's
 // figures, their parts, and their walls' orientation (every normal points into the fill,
 // so no particle starts on the wrong side of a wall).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -184,6 +186,42 @@ TEST(CaseScenes, ALidOrGateGivenASpeedIsMovedAwayThenRemoved) {
     const MotionSchedule& gate = part(gated, "gate").motion;
     EXPECT_DOUBLE_EQ(gate.velocity(0)[2], 0.2);          // lifted
     EXPECT_NEAR(gate.removal_time(), 0.19 / 0.2, 1e-12); // by the opening's height
+}
+
+// The V-funnel's dummies fill the wedge behind both a face (y = +-depth / 2) and an
+// outlet wall (x = +-width / 2), as a box's fill its corners: every point of the wedge
+// within the layers' depth has a dummy within dx (measured: 0.45 dx at most). The faces'
+// layers alone, extruded along y inside the funnel's outline, left it empty (a point of
+// it 2.3 dx from the nearest dummy), and runs with the interface law stopped on particles
+// pressed into it (perf/validation/vfunnel-dummy-walls).
+TEST(CaseScenes, TheVFunnelsDummiesFillTheCornersBehindItsFacesAndWalls) {
+    const Config config = default_config("vfunnel");
+    const auto scene = std::get<FlowScene<3>>(build(config));
+    const Real dx = config.real("dx");
+    const Real wo = config.real("funnel_outlet_width") / 2, yd = config.real("funnel_depth") / 2;
+    const Real z = config.real("container_height") + config.real("container_rim_gap") +
+                   config.real("funnel_outlet_height") / 2;
+    const BoundaryParticles& walls = scene.walls;
+    Real farthest = 0; // over the wedge's points, the distance to their nearest dummy
+    for (const Real sx : {-1.0, 1.0}) {
+        for (const Real sy : {-1.0, 1.0}) {
+            for (Real u = 0.25 * dx; u < 2.5 * dx; u += 0.5 * dx) {
+                for (Real v = 0.25 * dx; v < 2.5 * dx; v += 0.5 * dx) {
+                    const std::array<Real, 3> point{sx * (wo + u), sy * (yd + v), z};
+                    Real nearest2 = std::numeric_limits<Real>::max();
+                    for (std::size_t k = 0; k < walls.size(); ++k) {
+                        Real r2 = 0;
+                        for (int d = 0; d < 3; ++d) {
+                            r2 += (walls.x[d][k] - point[d]) * (walls.x[d][k] - point[d]);
+                        }
+                        nearest2 = std::min(nearest2, r2);
+                    }
+                    farthest = std::max(farthest, std::sqrt(nearest2));
+                }
+            }
+        }
+    }
+    EXPECT_LT(farthest, dx);
 }
 
 // Every fluid particle lies on the fluid side (psi > 0) of its nearest acting boundary
