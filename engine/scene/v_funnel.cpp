@@ -17,8 +17,8 @@ void append(std::vector<BoundarySample>& to, const std::vector<BoundarySample>& 
 // extruded, they fill the wedge behind both a face and a side wall, which the faces' own
 // layers (extruded along y, inside the funnel's outline) leave empty. Without it a particle
 // pressed into the corner where a face meets a side wall lacks the wedge's support and
-// is pushed on into it: two V-funnel runs with the interface law stopped so, at 0.55 and
-// 0.80 s (perf/validation/vfunnel-dummy-walls).
+// is pushed on into it: every V-funnel run with the interface law stopped so, at
+// 0.55-1.42 s (perf/validation/vfunnel-dummy-walls).
 std::vector<BoundarySample> past_the_faces(const std::vector<BoundarySample>& side_walls, Real yd,
                                            Real step, int rows) {
     std::vector<BoundarySample> out;

@@ -67,8 +67,8 @@ namespace ecc {
 // How much more of a particle's kernel sum a flat dummy wall supplies once the particle is
 // nearer its face than the lattice's dx / 2: S_w(f) - S_w(dx / 2), S_w(f) = dx^D sum_k W over
 // the wall's lattice (its layers, the particle above one of its columns), f the particle's
-// distance in front of the face. Tabulated from f = dx / 2 (0) down to f = -dx (deeper is a
-// crossed wall: solver/stability_check.hpp), linear between; 0 at f >= dx / 2.
+// distance in front of the face. Tabulated from f = dx / 2 (where it is 0) down to f = -dx
+// (deeper is a crossed wall: solver/stability_check.hpp), linear between; 0 at f >= dx / 2.
 struct WallCompression {
     static constexpr int points = 33;
     std::array<Real, points> excess{}; // at f = dx / 2 - i step
