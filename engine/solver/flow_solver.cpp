@@ -102,6 +102,24 @@ Real kernel_at(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& k,
     return std::visit([r](const auto& w) { return w.value(r); }, k);
 }
 
+// Calls f(i) for every i in [-reach, reach]^N, the first component fastest.
+template <int N, class F>
+void for_each_lattice_offset(int reach, F&& f) {
+    std::array<int, N> i;
+    i.fill(-reach);
+    while (true) {
+        f(i);
+        int d = 0;
+        while (d < N && ++i[d] > reach) {
+            i[d] = -reach;
+            ++d;
+        }
+        if (d == N) {
+            return;
+        }
+    }
+}
+
 // The sums over the square (cubic) lattice the cases fill that the implicit pressure needs
 // (PressureSolveSettings: S_0 and the compact Laplacian's), i over Z^D, r_i = |i| dx.
 template <int D>
@@ -113,9 +131,7 @@ lattice_sums(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& kern
             const Real eta2 = 0.0025 * support * support;
             const int reach = static_cast<int>(std::ceil(support / dx));
             Real kernel_sum = 0, laplacian_sum = 0, above = 0, above_moment = 0;
-            std::array<int, D> i;
-            i.fill(-reach);
-            while (true) {
+            for_each_lattice_offset<D>(reach, [&](const std::array<int, D>& i) {
                 Real r2 = 0;
                 for (int d = 0; d < D; ++d) {
                     r2 += Real(i[d] * i[d]) * dx * dx;
@@ -130,15 +146,7 @@ lattice_sums(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<D>>& kern
                         above_moment += c * i[D - 1] * dx;
                     }
                 }
-                int d = 0;
-                while (d < D && ++i[d] > reach) {
-                    i[d] = -reach;
-                    ++d;
-                }
-                if (d == D) {
-                    break;
-                }
-            }
+            });
             const Real volume = std::pow(dx, D);
             return std::array<Real, 3>{kernel_sum * volume, laplacian_sum * volume,
                                        above_moment / above - dx / 2};
@@ -158,9 +166,7 @@ flat_wall_compression(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<
             const int reach = static_cast<int>(std::ceil(w.support_radius() / dx));
             auto wall_sum = [&](Real face_distance) { // S_w(f)
                 Real sum = 0;
-                std::array<int, D - 1> j;
-                j.fill(-reach);
-                while (true) {
+                for_each_lattice_offset<D - 1>(reach, [&](const std::array<int, D - 1>& j) {
                     Real along2 = 0;
                     for (int d = 0; d < D - 1; ++d) {
                         along2 += Real(j[d] * j[d]) * dx * dx;
@@ -169,15 +175,7 @@ flat_wall_compression(const std::variant<CubicSplineKernel<D>, WendlandC2Kernel<
                         const Real normal = face_distance + (k + 0.5) * dx;
                         sum += w.value(std::sqrt(normal * normal + along2));
                     }
-                    int d = 0;
-                    while (d < D - 1 && ++j[d] > reach) {
-                        j[d] = -reach;
-                        ++d;
-                    }
-                    if (d == D - 1) {
-                        break;
-                    }
-                }
+                });
                 return sum * std::pow(dx, D);
             };
             WallCompression c;

@@ -14,7 +14,8 @@
 // A is the fill's (mortar particles x dx^2 / 2).
 //
 // The implicit pressure step with the incremental splitting, dx = 8 mm (6 spacings of
-// depth), is held to 10 % of the law: measured 0.964 of it (0.996 at dx = 4 mm). The 10 %
+// depth), is held to 10 % of the law: measured 0.980 of it (0.964 before the dummies pressed
+// a particle nearer than dx / 2, WallCompression; then 0.996 at dx = 4 mm). The 10 %
 // is the front's discreteness (x_N moves in steps of a few mm, 5x that in x_N^5) and the
 // thin layer's resolution, which at 8 mm the rate still shows. The weakly compressible
 // step is not held to it here: it converges more slowly, 1.19 / 1.10 / 0.98 of the law at
