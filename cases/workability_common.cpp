@@ -14,6 +14,14 @@ ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefa
     SolverDefaults ecc_solver = solver;
     ecc_solver.viscosity_solver = "implicit";
     ecc_solver.viscous_form = "pair";
+    // The implicit incompressible pressure by default (incompressible.md), with the
+    // incremental splitting: dt 0.74 ms at rest in the U-box against the acoustic 68-82 us.
+    // Its agreement (perf/incompressible/README.md): the U-box's H within 0.5 % of the weakly
+    // compressible step's at 0.5 s; slump-2d's heap within 1 % of it and 2.5 % of the plastic
+    // heap; a viscous current within 4 % of Huppert's law, where the weakly compressible step
+    // runs 10 % fast at 4 mm (tests/verification/test_viscous_current.cpp).
+    ecc_solver.pressure_solver = "implicit";
+    ecc_solver.pressure_splitting = "incremental";
     ParameterSchema s;
     add_solver_parameters(s, ecc_solver);
     add_fibre_parameters(s, fibres);

@@ -3,7 +3,8 @@
 // test_slump_agreement.cpp (cone removed at once, t = 0.3 s) and tests/validation/
 // test_slump_agreement_full.cpp (the case's own lift, t = 1 s): `slump-mini-2d` at dx = 4 mm,
 // no fibres, no density filter (the reasons are in the short form's header), run twice
-// through ecc_engine with the same keys but `viscosity_solver`, both in the pair form.
+// through ecc_engine with the same keys but `viscosity_solver`, both in the pair form, both
+// on the weakly compressible step (the two viscous steps are compared, not the pressures).
 #include <cmath>
 #include <string>
 
@@ -25,6 +26,7 @@ inline SlumpPair run_slump_pair(const TempDir& dir, const std::string& settings,
         const auto out = dir / solver;
         const Command c =
             run_engine(dir, fmt::format("--case slump-mini-2d --set dx=0.004 --set fibre_count=0"
+                                        " --set pressure_solver=weakly_compressible"
                                         " --set density_filter_interval=0 {} --set t_end={}"
                                         " --set viscous_form=pair --set viscosity_solver={}"
                                         " --threads 1 --out '{}'",

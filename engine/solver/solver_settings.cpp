@@ -83,7 +83,7 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .choice("pressure_solver", d.pressure_solver, {"weakly_compressible", "implicit"},
                 "pressure: the Tait equation of state at the acoustic dt (model.md section 6), "
                 "or the implicit incompressible step at the velocity dt (incompressible.md)")
-        .choice("pressure_splitting", "plain", {"plain", "incremental"},
+        .choice("pressure_splitting", d.pressure_splitting, {"plain", "incremental"},
                 "implicit pressure: the viscous solve sees no pressure (plain, first-order "
                 "splitting) or the previous step's (incremental)")
         .real("velocity_cfl", 0.4, "", "implicit pressure: dt <= velocity_cfl h / max|v|", 0.01,
@@ -196,7 +196,8 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
     s.pressure_max_failures = static_cast<int>(c.integer("pressure_max_failures"));
     if (s.pressure_solver == PressureSolver::implicit && s.wall_model != WallModel::dummy) {
         throw InputError("pressure_solver = implicit needs wall_model = dummy (the implicit "
-                         "pressure's boundary is the dummy wall: incompressible.md)");
+                         "pressure's boundary is the dummy wall: incompressible.md); with "
+                         "wall_model = repulsive set pressure_solver = weakly_compressible");
     }
     return s;
 }

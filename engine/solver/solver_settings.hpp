@@ -59,6 +59,7 @@ struct SolverDefaults {
     std::string wall_model = "dummy";                    // or "repulsive" (model.md section 4)
     std::string density_diffusion = "fourtakas";         // or "molteni", "none"
     std::string pressure_solver = "weakly_compressible"; // or "implicit"
+    std::string pressure_splitting = "plain";            // or "incremental"
 };
 
 SolverDefaults default_solver_settings(int dimension);

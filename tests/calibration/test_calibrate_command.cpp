@@ -99,8 +99,12 @@ set = {{ dx = 0.006 }}
 TEST(CalibrateCommand, RecoversAKnownYieldStressAndViscosityTogether) {
     const TempDir scratch;
     const double tau_B = 120, mu_B = 17;
-    // The spread early (viscosity matters) and later (the yield stress does).
-    const double early = measured_spread(scratch, "early", tau_B, mu_B, 0.8);
+    // The spread early (viscosity matters) and later (the yield stress does). Early is
+    // mid-collapse: on the implicit step the collapse is nearly over by 0.8 s (156 of the
+    // 162 mm at 1.6 s). From that pair and the start below the fit stalled on mu_B's lower
+    // bound, where both spreads move alike with either parameter (tau_B = 140 Pa there,
+    // 2.5 uncertainties off).
+    const double early = measured_spread(scratch, "early", tau_B, mu_B, 0.5);
     const double late = measured_spread(scratch, "late", tau_B, mu_B, 1.6);
     const fs::path file = write_file(scratch, "fit.toml",
                                      fmt::format(R"(
@@ -120,7 +124,7 @@ case = "slump-mini-2d"
 index = "spread_m"
 value = {}
 uncertainty = 0.001
-set = {{ fibre_count = 0, dx = 0.006, t_end = 0.8 }}
+set = {{ fibre_count = 0, dx = 0.006, t_end = 0.5 }}
 [[measurement]]
 case = "slump-mini-2d"
 index = "spread_m"

@@ -300,6 +300,7 @@ TEST(CaseScenes, WallNormalsPointIntoTheFill) {
     for (const auto& [name, figures] : source_figures()) {
         Config config = default_config(name);
         config.apply_assignment("wall_model=repulsive");
+        config.apply_assignment("pressure_solver=weakly_compressible");
         std::visit(
             [&](const auto& scene) {
                 const int dimension = scene.walls.dimension();
