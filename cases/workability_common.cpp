@@ -16,10 +16,11 @@ ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefa
     ecc_solver.viscous_form = "pair";
     // The implicit incompressible pressure by default (incompressible.md), with the
     // incremental splitting: dt 0.74 ms at rest in the U-box against the acoustic 68-82 us.
-    // Its agreement (perf/incompressible/README.md): the U-box's H within 0.5 % of the weakly
-    // compressible step's at 0.5 s; slump-2d's heap within 1 % of it and 2.5 % of the plastic
-    // heap; a viscous current within 4 % of Huppert's law, where the weakly compressible step
-    // runs 10 % fast at 4 mm (tests/verification/test_viscous_current.cpp).
+    // Its agreement (perf/incompressible/README.md, "The default"): the U-box's H within
+    // 1.3 % of the weakly compressible step's at 0.5 s; slump-2d within 1 % of it at
+    // dx = 4 mm, and 1.7 % short of the plastic heap at its default dx; a viscous current
+    // within 4 % of Huppert's law (tests/verification/test_viscous_current.cpp). It misses
+    // slump-mini-2d: 7.3 % less spread than the weakly compressible step.
     ecc_solver.pressure_solver = "implicit";
     ecc_solver.pressure_splitting = "incremental";
     ParameterSchema s;

@@ -4,11 +4,15 @@
 # model, cores, SIMD level) and the compiler:
 #   perf/bench/<program>-<commit>.json             Google Benchmark JSON of a bench_* program
 #   perf/runs/<case>-<commit>.json                 the summary of a fixed short run (phases)
+#   perf/runs/<case>-whole[-<S>s]-<commit>.json    a workability run at its defaults (`whole`)
 #   perf/instructions/instructions-<commit>.json   the count of the regression check
 # Wall-clock figures are records only; the check that fails is the instruction count
 # (ctest label `perf`). Then `scripts/perf-dashboard.py` draws perf/dashboard/index.html.
-#   scripts/run-benchmarks.sh [NAME ...]    NAME: a bench_* program, `runs` or `instructions`
-#                                           (default: every bench_* program, runs, instructions)
+#   scripts/run-benchmarks.sh [NAME ...]    NAME: a bench_* program, `runs`, `instructions`
+#                                           or `whole` (default: every bench_* program, runs,
+#                                           instructions; `whole` takes hours, on request only)
+#   WINDOW=2 scripts/run-benchmarks.sh whole            each whole run to 2 s simulated only
+#   WHOLE_CASES="ubox vfunnel" scripts/run-benchmarks.sh whole   (default: issue 34's four)
 #   BUILD_DIR=build/other scripts/run-benchmarks.sh     (default build/release)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,14 +38,20 @@ run_cases=(
     "dambreak-3d --set t_end=0.005 --set output_interval=0.005 --threads 2"
 )
 
-record_run() {
+# The whole runs of issue 34: the case at its defaults (resolution, pressure step, t_end)
+# on two threads; its summary has the steps, dt_mean_s, the iterations and the phases.
+read -r -a whole_cases <<<"${WHOLE_CASES:-ubox vfunnel slump-2d beam}"
+window=${WINDOW:-}
+
+record_run() { # record_run ARGS [RECORD]: the record's name, by default the case
     local args=$1 case=${1%% *} out
+    local record=${2:-$case}
     out=$(mktemp -d)
-    echo "run: ecc_engine --case $args -> perf/runs/${case}-${commit}.json" >&2
+    echo "run: ecc_engine --case $args -> perf/runs/${record}-${commit}.json" >&2
     # shellcheck disable=SC2086 # the arguments are words
     "$build/ecc_engine" --case $args --out "$out/run" >&2
     python3 - "$context" "ecc_engine --case $args" "$out/run/summary.json" \
-        "perf/runs/${case}-${commit}.json" <<'EOF'
+        "perf/runs/${record}-${commit}.json" <<'EOF'
 import json, os, sys
 context, command, summary, target = sys.argv[1:]
 record = {"context": json.loads(context), "command": command,
@@ -57,6 +67,15 @@ for name in "${names[@]}"; do
     case $name in
     runs)
         for args in "${run_cases[@]}"; do record_run "$args"; done
+        ;;
+    whole)
+        for c in "${whole_cases[@]}"; do
+            if [[ -n $window ]]; then
+                record_run "$c --threads 2 --set t_end=$window" "$c-whole-${window}s"
+            else
+                record_run "$c --threads 2" "$c-whole"
+            fi
+        done
         ;;
     instructions)
         cmake --build "$build" --target instructions_per_step >&2
