@@ -210,7 +210,9 @@ def chart(title, series, x_labels=None, references=(), y_label="", log_x=False,
 
 def phase_bars(runs, width=820):
     """One horizontal bar per run, split by the phases' shares of the run's wall time."""
-    phases = list(runs[0]["summary"]["phases"]) if runs else []
+    # Every phase any run has, in order of first appearance (a weakly compressible run has
+    # no pressure_solve); a run without one draws it at zero width.
+    phases = list(dict.fromkeys(p for r in runs for p in r["summary"]["phases"]))
     left, bar_h, gap = 150, 26, 14
     height = 40 + len(runs) * (bar_h + gap) + 30
     out = [f'<svg class="chart" width="{width}" height="{height}" viewBox="0 0 {width} {height}" '
@@ -222,6 +224,8 @@ def phase_bars(runs, width=820):
                    f'{html.escape(s["case"])}, {s["threads"]} thr</text>')
         x = left
         for j, phase in enumerate(phases):
+            if phase not in s["phases"]:
+                continue
             share = s["phases"][phase]["share"]
             w = share * (width - left - 20)
             out.append(f'<rect x="{x:.1f}" y="{y}" width="{w:.1f}" height="{bar_h}" '
