@@ -2,7 +2,8 @@
 // perf/incompressible/README.md ("What bounds the implicit step"). Prints, every 0.1 s, the
 // largest speed, where it is, and the largest layer error of the lower half.
 //
-//   settle_column D dx rows t_end width dt [kernel]     (kernel: cubic or wendland)
+//   settle_column D dx rows t_end width dt [kernel] [splitting]
+//     kernel: cubic (default) or wendland; splitting: plain (default) or incremental
 //
 // dt is forced through dt_max, with acceleration_cfl = 1 so that the acceleration rule
 // stays above it. Build against a Release tree (libecc.a) from the repository root:
@@ -25,7 +26,7 @@ namespace {
 using namespace ecc;
 
 template <int D>
-int settle(Real dx, int rows, Real t_end, Real width, Real dt, bool wendland) {
+int settle(Real dx, int rows, Real t_end, Real width, Real dt, bool wendland, bool incremental) {
     SolverSettings s = test::water(D, dx);
     if (wendland) {
         s.kernel = KernelType::wendland_c2;
@@ -38,6 +39,7 @@ int settle(Real dx, int rows, Real t_end, Real width, Real dt, bool wendland) {
     s.implicit_viscosity = true;
     s.acceleration_cfl = 1;
     s.dt_max = dt;
+    s.incremental_pressure = incremental;
     FlowSolver<D> solver(test::dummy_tank<D>(s, width, rows), s);
     Real next = 0;
     while (solver.time() < t_end) {
@@ -82,7 +84,8 @@ int settle(Real dx, int rows, Real t_end, Real width, Real dt, bool wendland) {
 
 int main(int argc, char** argv) {
     if (argc < 7) {
-        std::fprintf(stderr, "usage: settle_column D dx rows t_end width dt [cubic|wendland]\n");
+        std::fprintf(stderr, "usage: settle_column D dx rows t_end width dt [cubic|wendland] "
+                             "[plain|incremental]\n");
         return 2;
     }
     const int dimension = std::atoi(argv[1]);
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
     const int rows = std::atoi(argv[3]);
     const Real dt = std::atof(argv[6]);
     const bool wendland = argc > 7 && std::string(argv[7]) == "wendland";
-    return dimension == 2 ? settle<2>(dx, rows, t_end, width, dt, wendland)
-                          : settle<3>(dx, rows, t_end, width, dt, wendland);
+    const bool incremental = argc > 8 && std::string(argv[8]) == "incremental";
+    return dimension == 2 ? settle<2>(dx, rows, t_end, width, dt, wendland, incremental)
+                          : settle<3>(dx, rows, t_end, width, dt, wendland, incremental);
 }
