@@ -4,9 +4,15 @@
 // particles (dp scaled from 8.5 mm), 2 threads, after 5 warm-up steps from rest:
 //   ExplicitStep/form: 0 the stress divergence, 1 the pair form (explicit viscous dt limit);
 //   ImplicitStep: the pair form by backward Euler (acoustic dt).
+//   ImplicitPressureStep: the implicit incompressible step (incompressible.md; the
+//   incremental splitting, the workability cases' default), dt forced to dt_us: 740 us is
+//   the workability cases' acceleration bound in the U-box, 2470 us its bound at
+//   acceleration_cfl = 0.1 (perf/incompressible/README.md), where the pressure solve's
+//   Jacobi-PCG count doubles: the baseline for a multigrid preconditioner.
 // Counters: particles, dt_s (the step's dt), simulated_s_per_wall_s (dt over the step's wall
 // time: the figure that matters), cg_iterations_per_step (both solves),
-// viscous_solve_share (of the step's wall time).
+// viscous_solve_share (of the step's wall time); for the implicit pressure also
+// pressure_iterations_per_step and pressure_solve_share.
 #include <cmath>
 
 #include <benchmark/benchmark.h>
@@ -43,6 +49,8 @@ void run_steps(benchmark::State& state, const SolverSettings& s) {
     const double solve_before = solver.phase_times().seconds(Phase::viscous_solve);
     const double total_before = solver.phase_times().total();
     const std::uint64_t iterations_before = solver.viscous_solve_statistics().iterations;
+    const double pressure_before = solver.phase_times().seconds(Phase::pressure_solve);
+    const std::uint64_t pressure_iterations_before = solver.pressure_solve_statistics().iterations;
     double dt_sum = 0;
     std::int64_t steps = 0;
     for (auto _ : state) {
@@ -60,6 +68,15 @@ void run_steps(benchmark::State& state, const SolverSettings& s) {
         static_cast<double>(solver.viscous_solve_statistics().iterations - iterations_before) /
         static_cast<double>(steps);
     state.counters["viscous_solve_share"] = total > 0 ? solve / total : 0.0;
+    if (s.pressure_solver == PressureSolver::implicit) {
+        const double pressure =
+            solver.phase_times().seconds(Phase::pressure_solve) - pressure_before;
+        state.counters["pressure_iterations_per_step"] =
+            static_cast<double>(solver.pressure_solve_statistics().iterations -
+                                pressure_iterations_before) /
+            static_cast<double>(steps);
+        state.counters["pressure_solve_share"] = total > 0 ? pressure / total : 0.0;
+    }
 }
 
 void BM_ExplicitStep(benchmark::State& state) {
@@ -82,6 +99,22 @@ BENCHMARK(BM_ImplicitStep)
     ->ArgName("particles")
     ->Arg(20000)
     ->Arg(50000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
+void BM_ImplicitPressureStep(benchmark::State& state) {
+    SolverSettings s = ecc_settings(state.range(0), true, true);
+    s.pressure_solver = PressureSolver::implicit;
+    s.incremental_pressure = true;
+    s.acceleration_cfl = 1; // dt_max sets the step
+    s.dt_max = 1e-6 * static_cast<double>(state.range(1));
+    run_steps(state, s);
+}
+BENCHMARK(BM_ImplicitPressureStep)
+    ->ArgNames({"particles", "dt_us"})
+    ->Args({50000, 740})
+    ->Args({50000, 2470})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
