@@ -36,11 +36,14 @@ set(ecc_slow_under_sanitizers_cases
 set(ecc_slow_under_sanitizers_app
     CaseCheckFuzz.EveryCaseBuildsOrRefusesInOneLineWritingNothing
     RestartCaseTest.ImplicitPressureColumnRestartsBitForBitTwoThreads)
-# The implicit pressure's settled columns: 1.4 and 5.5 s in Release (thousands of steps);
+# The implicit pressure's settled columns: 1.4 to 10 s each in Release (thousands of steps);
 # its thread-identity test runs the same code at sixty steps.
 set(ecc_slow_under_sanitizers_implicit
     ImplicitPressure.HydrostaticColumn2D
-    ImplicitPressure.HydrostaticColumn3D)
+    ImplicitPressure.HydrostaticColumn3D
+    CorrectedPressureGradient.HydrostaticColumn2D
+    CorrectedPressureGradient.HydrostaticColumn3D
+    CorrectedPressureGradient.HoldsAColumnPastTheSymmetricGradientsBound)
 
 # gtest_discover_tests takes one value per property (a list of labels would be split into
 # separate arguments), so the labels are set by a second ctest script, read after the one

@@ -727,6 +727,16 @@ void FlowSolver<D>::step_incompressible() {
     const Real dt = dt_;
     const PressureWalls<D> walls{dummy_neighbours_, scene_.walls, dummy_mass_};
     const bool incremental = settings_.incremental_pressure;
+    PressureSolveSettings solve;
+    solve.rho0 = settings_.material.density;
+    solve.tolerance = settings_.pressure_tolerance;
+    solve.max_iterations = settings_.pressure_max_iterations;
+    solve.kernel_sum = lattice_sums_[0];
+    solve.laplacian_sum = lattice_sums_[1];
+    solve.surface_offset = lattice_sums_[2];
+    solve.spacing = settings_.dx;
+    solve.wall_compression = wall_compression_;
+    solve.corrected_gradient = settings_.pressure_gradient == PressureGradient::corrected;
     {
         ScopedPhase timed(phase_times_, Phase::pressure_solve);
         parallel_over(p.size(), [&](std::size_t a) { p.p[a] = f.rho_start[a]; });
@@ -736,8 +746,7 @@ void FlowSolver<D>::step_incompressible() {
         std::visit(
             [&](const auto& w) {
                 incompressible_pressure_.acceleration(p, neighbours_, walls, w, scene_.body_force,
-                                                      settings_.material.density,
-                                                      pressure_predictor_);
+                                                      solve, pressure_predictor_);
             },
             kernel_);
         parallel_over(p.size(), [&](std::size_t a) {
@@ -758,15 +767,6 @@ void FlowSolver<D>::step_incompressible() {
     }
     {
         ScopedPhase timed(phase_times_, Phase::pressure_solve);
-        PressureSolveSettings solve;
-        solve.rho0 = settings_.material.density;
-        solve.tolerance = settings_.pressure_tolerance;
-        solve.max_iterations = settings_.pressure_max_iterations;
-        solve.kernel_sum = lattice_sums_[0];
-        solve.laplacian_sum = lattice_sums_[1];
-        solve.surface_offset = lattice_sums_[2];
-        solve.spacing = settings_.dx;
-        solve.wall_compression = wall_compression_;
         const PressureSolveResult result = std::visit(
             [&](const auto& w) {
                 return incompressible_pressure_.solve(p, neighbours_, walls, w, scene_.body_force,

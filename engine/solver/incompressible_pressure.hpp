@@ -40,6 +40,27 @@
 //         - sum_k m_k (p_a / rho_a^2 + max(0, p_ak) / rho0^2) g_ak,
 //
 // and rho holds max(rho0, rho_a): a particle's volume is never more than its share.
+// - The symmetric gradient is the consistent difference sum_b V_b (p_b - p_a) g_ab plus
+//   2 p_a sum_b V_b g_ab, a term that is 0 on the lattice and pushes a displaced particle
+//   back with a stiffness ~p / (rho h^2). The positions are explicit, so it bounds dt near
+//   h / sqrt(g H), the floor's rows first (perf/incompressible/README.md, "The mode that
+//   bounds the step"). `corrected_gradient` takes instead
+//       a_a = - M_a^-1 sum_b V_b (p_b - p_a) g_ab / rho_a
+//             - restoring_weight 2 p_a sum_b V_b g_ab / rho_a,
+//   M_a = sum_b V_b g_ab (x_a - x_b)^T (Bonet & Lok's correction), over fluid and dummies
+//   (V_b = m_b / rho_b; V_k = m_k / rho0 at the ghost's pressure).
+//   - At the free surface the term is the air's: the symmetric form is the difference form
+//     with the missing neighbours at -p_a, p = 0 half way, where the row's c_air puts it.
+//     Without it the surface is pushed as the interior is, and a viscous creep depends on
+//     dt (measured). A stencil cut by the surface makes M anisotropic, so a particle whose
+//     M's eigenvalues' ratio is below surface_conditioning takes the uncorrected difference
+//     with the whole term, one above inner_conditioning the form above, linear between.
+//   - With less of the term a particle pressed into a wall stays there (a consistent
+//     gradient of a symmetric peak is 0), so the ghosts ask a particle nearer than
+//     escape_band dx to its nearest face to leave at escape_rate (escape_band dx - f_a) /
+//     dt along that face's normal n_f: p_ak gains rho0 escape (n_f . (x_a - x_k)) / dt, in
+//     the rows and in a. Along each dummy's own normal, a U-box bar's far side pulled the
+//     particle in (measured).
 // The solve stops when the root mean square of the density error its residual leaves,
 // dt^2 |r_a| / (rho0 m_a) (as a fraction of rho0), is below `tolerance`, or at the cap.
 //
@@ -50,6 +71,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <tbb/blocked_range.h>
@@ -99,6 +121,7 @@ struct PressureSolveSettings {
     Real surface_offset = 0;
     Real spacing = 0; // dx
     WallCompression wall_compression;
+    bool corrected_gradient = false; // the gradient (above); false: the symmetric one
 };
 
 struct PressureSolveResult {
@@ -119,6 +142,16 @@ struct PressureWalls {
 template <int D>
 class IncompressiblePressure {
 public:
+    // The corrected gradient's constants (above), measured on the columns, the mini cone and
+    // the U-box window (perf/incompressible/README.md).
+    static constexpr Real restoring_weight = 0.25;
+    static constexpr Real escape_band = 0.4; // of dx
+    static constexpr Real escape_rate = 0.2;
+    // The conditioning of M (its eigenvalues' ratio) below which a particle takes the
+    // symmetric form's term, and above which the corrected form, linear between.
+    static constexpr Real surface_conditioning = 0.85;
+    static constexpr Real inner_conditioning = 0.95;
+
     // p.v holds v*, p.p the first guess; both, and p.rho, are overwritten (above).
     template <class Kernel>
     PressureSolveResult solve(Particles& p, const NeighbourList<D>& fluid,
@@ -132,7 +165,7 @@ public:
     template <class Kernel>
     void acceleration(const Particles& p, const NeighbourList<D>& fluid,
                       const PressureWalls<D>& walls, const Kernel& w,
-                      const std::array<Real, D>& body_force, Real rho0,
+                      const std::array<Real, D>& body_force, const PressureSolveSettings& s,
                       std::array<AlignedVector<Real>, D>& out) const;
 
     // The matrix as ConjugateGradient<1> reads it.
@@ -150,6 +183,7 @@ public:
 
 private:
     using Vector = Eigen::Matrix<Real, D, 1>;
+    using Matrix = Eigen::Matrix<Real, D, D>;
     template <class F>
     static void parallel(std::size_t n, F&& f) {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048),
@@ -195,43 +229,96 @@ private:
     // a_a (above) of the pressures p.p: gradient(e) is g_ab of fluid entry e, ghost(k, r) the
     // pressure of a's ghost across dummy k, r = x_a - x_k.
     template <class Kernel, class Gradient, class Ghost>
-    static std::array<Real, D> acceleration_of(const Particles& p, std::size_t a,
-                                               const NeighbourList<D>& fluid,
-                                               const PressureWalls<D>& walls, const Kernel& w,
-                                               Real rho0, Gradient&& gradient, Ghost&& ghost) {
+    static std::array<Real, D>
+    acceleration_of(const Particles& p, std::size_t a, const NeighbourList<D>& fluid,
+                    const PressureWalls<D>& walls, const Kernel& w, const PressureSolveSettings& s,
+                    Gradient&& gradient, Ghost&& ghost) {
         const BoundaryParticles& wall = walls.walls;
+        const Real rho0 = s.rho0;
         std::array<Real, D> xa;
         for (int d = 0; d < D; ++d) {
             xa[d] = p.x[d][a];
         }
         const Real own = p.p[a] / (p.rho[a] * p.rho[a]);
-        std::array<Real, D> acceleration{};
+        Vector symmetric = Vector::Zero(), difference = Vector::Zero(), imbalance = Vector::Zero();
+        Matrix moment = Matrix::Zero();
+        auto add = [&](const Vector& g, const std::array<Real, D>& r, Real volume, Real mass,
+                       Real pressure, Real rho_b) {
+            symmetric += mass * (own + pressure / (rho_b * rho_b)) * g;
+            if (!s.corrected_gradient) {
+                return;
+            }
+            const Vector rv = Eigen::Map<const Vector>(r.data());
+            difference += volume * (pressure - p.p[a]) * g;
+            imbalance += volume * g;
+            moment -= volume * g * rv.transpose();
+        };
         for (std::size_t e = fluid.start(a); e != fluid.start(a + 1); ++e) {
             const ParticleIndex b = fluid.indices()[e];
-            const Real term = p.mass[b] * (own + p.p[b] / (p.rho[b] * p.rho[b]));
             const std::array<Real, D> g = gradient(e, xa, b);
-            for (int d = 0; d < D; ++d) {
-                acceleration[d] -= term * g[d];
+            std::array<Real, D> r{};
+            if (s.corrected_gradient) {
+                r = separation(fluid, e, xa, p.x, b).first;
             }
+            add(Eigen::Map<const Vector>(g.data()), r, p.mass[b] / p.rho[b], p.mass[b], p.p[b],
+                p.rho[b]);
         }
         const auto& dummies = walls.dummies;
         for (std::size_t e = dummies.start(a); e != dummies.start(a + 1); ++e) {
             const ParticleIndex k = dummies.indices()[e];
             const auto [r, r2] = separation(dummies, e, xa, wall.x, k);
-            const Real term = wall.acting[k] * walls.dummy_mass *
-                              (own + std::max(Real(0), ghost(k, r)) / (rho0 * rho0)) *
-                              w.gradient_factor(std::sqrt(r2));
+            const Real mass = wall.acting[k] * walls.dummy_mass;
+            const Vector g = w.gradient_factor(std::sqrt(r2)) * Eigen::Map<const Vector>(r.data());
+            add(g, r, mass / rho0, mass, std::max(Real(0), ghost(k, r)), rho0);
+        }
+        std::array<Real, D> acceleration;
+        if (!s.corrected_gradient) {
             for (int d = 0; d < D; ++d) {
-                acceleration[d] -= term * r[d];
+                acceleration[d] = -symmetric(d);
             }
+            return acceleration;
+        }
+        // M's conditioning tells a full stencil (1) from the free surface's (~0.5).
+        const Matrix m = 0.5 * (moment + moment.transpose());
+        Eigen::SelfAdjointEigenSolver<Matrix> eigen;
+        eigen.computeDirect(m, Eigen::EigenvaluesOnly);
+        const Real largest = eigen.eigenvalues()(D - 1); // M is positive semi-definite
+        const Real conditioning = largest > 0 ? eigen.eigenvalues()(0) / largest : Real(0);
+        const Real inner = std::clamp((conditioning - surface_conditioning) /
+                                          (inner_conditioning - surface_conditioning),
+                                      Real(0), Real(1));
+        const Vector consistent = inner > 0 ? Vector(m.inverse() * difference) : difference;
+        for (int d = 0; d < D; ++d) {
+            const Real corrected = consistent(d) + restoring_weight * 2 * p.p[a] * imbalance(d);
+            const Real surface = difference(d) + 2 * p.p[a] * imbalance(d);
+            acceleration[d] = -(inner * corrected + (1 - inner) * surface) / p.rho[a];
         }
         return acceleration;
+    }
+    // The push-out's part of p_ak - p_a (above) for a corrected-gradient solve, r = x_a - x_k.
+    Real escape_shift(std::size_t a, const std::array<Real, D>& r, const BoundaryParticles& wall,
+                      Real rho0, Real dt, const PressureSolveSettings& s) const {
+        if (!s.corrected_gradient) {
+            return 0;
+        }
+        const Real escape =
+            escape_rate * std::max(Real(0), escape_band * s.spacing - face_distance_[a]) / dt;
+        if (escape == 0) {
+            return 0;
+        }
+        Real along = 0;
+        for (int d = 0; d < D; ++d) {
+            along += r[d] * wall.normal[d][nearest_dummy_[a]];
+        }
+        return rho0 * escape * along / dt;
     }
 
     const NeighbourList<D>* list_ = nullptr;      // the fluid's, for row()
     std::array<AlignedVector<Real>, D> gradient_; // per fluid-list entry: g_ab
     AlignedVector<Real> coupling_;                // per entry: c_ab
     AlignedVector<Real> diagonal_, rhs_, summation_;
+    AlignedVector<Real> face_distance_;           // f_a, for the push-out
+    std::vector<ParticleIndex> nearest_dummy_;    // the first-layer dummy f_a is measured to
     std::array<AlignedVector<Real>, D> velocity_; // v^(n+1), while the gradient reads v*
     ConjugateGradient<1> conjugate_gradient_;
 };
@@ -248,9 +335,10 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
         velocity_[d].resize(n);
     }
     coupling_.resize(fluid.entry_count());
-    for (auto* field : {&diagonal_, &rhs_, &summation_}) {
+    for (auto* field : {&diagonal_, &rhs_, &summation_, &face_distance_}) {
         field->resize(n);
     }
+    nearest_dummy_.assign(n, 0);
     list_ = &fluid;
     const Real rho0 = s.rho0;
     const Real eta2 = 0.0025 * w.support_radius() * w.support_radius(); // 0.01 h^2
@@ -293,6 +381,7 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
             wall_density += wall.acting[k] * walls.dummy_mass * w.value(std::sqrt(r2));
             if (wall.acting[k] != 0 && wall.depth[k] < s.spacing && r2 < nearest2) {
                 nearest2 = r2;
+                nearest_dummy_[a] = k;
                 face_distance = -wall.depth[k];
                 for (int d = 0; d < D; ++d) {
                     face_distance += r[d] * wall.normal[d][k];
@@ -302,6 +391,7 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
         const Real deficit = std::max(Real(0), rho0 * s.kernel_sum - density);
         const Real pressed = rho0 * s.wall_compression.at(face_distance);
         summation_[a] = (density + std::min(wall_density, deficit + pressed)) / s.kernel_sum;
+        face_distance_[a] = face_distance;
     });
     parallel(n, [&](std::size_t a) { p.rho[a] = std::max(rho0, summation_[a]); });
 
@@ -345,7 +435,8 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
                 moment(d) -= c * r[d];
             }
             // c_ak (p_a - p_ak) = -c_ak shift: + c_ak shift on the right.
-            ghost_term += c * ghost_shift(p, a, wall, k, r, body_force, rho0, dt);
+            ghost_term += c * (ghost_shift(p, a, wall, k, r, body_force, rho0, dt) +
+                               escape_shift(a, r, wall, rho0, dt, s));
         }
         const Real bulk = p.mass[a] / rho0 * s.laplacian_sum;
         const Real missing = bulk - fluid_sum - wall_sum;
@@ -388,7 +479,7 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
     // v^(n+1) = v* + dt a, into velocity_ first: a reads v* of the ghosts.
     parallel(n, [&](std::size_t a) {
         const auto acceleration = acceleration_of(
-            p, a, fluid, walls, w, rho0,
+            p, a, fluid, walls, w, s,
             [&](std::size_t e, const std::array<Real, D>&, ParticleIndex) {
                 std::array<Real, D> g;
                 for (int d = 0; d < D; ++d) {
@@ -397,7 +488,8 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
                 return g;
             },
             [&](ParticleIndex k, const std::array<Real, D>& r) {
-                return p.p[a] + ghost_shift(p, a, wall, k, r, body_force, rho0, dt);
+                return p.p[a] + ghost_shift(p, a, wall, k, r, body_force, rho0, dt) +
+                       escape_shift(a, r, wall, rho0, dt, s);
             });
         for (int d = 0; d < D; ++d) {
             velocity_[d][a] = p.v[d][a] + dt * acceleration[d];
@@ -415,14 +507,15 @@ template <int D>
 template <class Kernel>
 void IncompressiblePressure<D>::acceleration(const Particles& p, const NeighbourList<D>& fluid,
                                              const PressureWalls<D>& walls, const Kernel& w,
-                                             const std::array<Real, D>& body_force, Real rho0,
+                                             const std::array<Real, D>& body_force,
+                                             const PressureSolveSettings& s,
                                              std::array<AlignedVector<Real>, D>& out) const {
     for (int d = 0; d < D; ++d) {
         out[d].resize(p.size());
     }
     parallel(p.size(), [&](std::size_t a) {
         const auto acceleration = acceleration_of(
-            p, a, fluid, walls, w, rho0,
+            p, a, fluid, walls, w, s,
             [&](std::size_t e, const std::array<Real, D>& xa, ParticleIndex b) {
                 auto [r, r2] = separation(fluid, e, xa, p.x, b);
                 const Real factor = w.gradient_factor(std::sqrt(r2));
@@ -432,7 +525,7 @@ void IncompressiblePressure<D>::acceleration(const Particles& p, const Neighbour
                 return r;
             },
             [&](ParticleIndex, const std::array<Real, D>& r) {
-                return p.p[a] + hydrostatic_shift(r, body_force, rho0);
+                return p.p[a] + hydrostatic_shift(r, body_force, s.rho0);
             });
         for (int d = 0; d < D; ++d) {
             out[d][a] = acceleration[d];

@@ -86,6 +86,9 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
         .choice("pressure_splitting", d.pressure_splitting, {"plain", "incremental"},
                 "implicit pressure: the viscous solve sees no pressure (plain, first-order "
                 "splitting) or the previous step's (incremental)")
+        .choice("pressure_gradient", d.pressure_gradient, {"symmetric", "corrected"},
+                "implicit pressure: the symmetric gradient, or the corrected one with a quarter "
+                "of its absolute-pressure term and a push-out at the walls (larger dt)")
         .real("velocity_cfl", 0.4, "", "implicit pressure: dt <= velocity_cfl h / max|v|", 0.01,
               1.0)
         .real("acceleration_cfl", 0.03, "",
@@ -188,6 +191,8 @@ SolverSettings read_solver_settings(const Config& c, int dimension) {
         c.text("pressure_solver"), {{"weakly_compressible", PressureSolver::weakly_compressible},
                                     {"implicit", PressureSolver::implicit}});
     s.incremental_pressure = c.text("pressure_splitting") == "incremental";
+    s.pressure_gradient = c.text("pressure_gradient") == "corrected" ? PressureGradient::corrected
+                                                                     : PressureGradient::symmetric;
     s.velocity_cfl = c.real("velocity_cfl");
     s.acceleration_cfl = c.real("acceleration_cfl");
     s.dt_max = c.real("dt_max");

@@ -36,6 +36,11 @@ enum class WallSlip { none, interface };
 // (solver/incompressible_pressure.hpp) at the velocity CFL dt.
 enum class PressureSolver { weakly_compressible, implicit };
 
+// The implicit step's pressure gradient (solver/incompressible_pressure.hpp): the symmetric,
+// momentum-conserving one, or the corrected one with a quarter of its absolute-pressure
+// term and a push-out at the walls, which lifts the dt bound near h / sqrt(g H).
+enum class PressureGradient { symmetric, corrected };
+
 // Defaults a case may change before the keys are declared (the verification cases use
 // water, other rheologies, other coef_c).
 struct SolverDefaults {
@@ -60,6 +65,7 @@ struct SolverDefaults {
     std::string density_diffusion = "fourtakas";         // or "molteni", "none"
     std::string pressure_solver = "weakly_compressible"; // or "implicit"
     std::string pressure_splitting = "plain";            // or "incremental"
+    std::string pressure_gradient = "symmetric";         // or "corrected"
 };
 
 SolverDefaults default_solver_settings(int dimension);
@@ -71,7 +77,7 @@ SolverDefaults default_solver_settings(int dimension);
 // wall_velocity_gain, depth_ramp, viscosity_solver, viscous_form, cg_tolerance,
 // cg_max_iterations, cg_max_failures, fibre_link_solver, wall_model, density_diffusion,
 // density_diffusion_delta, wall_slip, wall_yield_stress, wall_slip_coefficient,
-// pressure_solver, pressure_splitting, velocity_cfl, acceleration_cfl, dt_max,
+// pressure_solver, pressure_splitting, pressure_gradient, velocity_cfl, acceleration_cfl, dt_max,
 // pressure_tolerance, pressure_max_iterations, pressure_max_failures.
 void add_solver_parameters(ParameterSchema& schema, const SolverDefaults& defaults);
 
@@ -117,6 +123,7 @@ struct SolverSettings {
     // pressure_splitting = incremental: the implicit step's viscous solve sees the pressure
     // acceleration of p^n (solver/flow_solver.cpp, step_incompressible).
     bool incremental_pressure = false;
+    PressureGradient pressure_gradient = PressureGradient::symmetric;
     // With the implicit pressure: dt = min(velocity_cfl h / max|v|, acceleration_cfl
     // sqrt(h / max|a|), dt_max, the moving parts' limit) (incompressible.md, step 5;
     // time/time_step.hpp).

@@ -19,8 +19,10 @@
 namespace ecc {
 namespace {
 
-SolverSettings implicit_water(int dimension, Real dx) {
+SolverSettings implicit_water(int dimension, Real dx,
+                              PressureGradient gradient = PressureGradient::symmetric) {
     SolverSettings s = test::water(dimension, dx);
+    s.pressure_gradient = gradient;
     s.wall_model = WallModel::dummy;
     s.density_filter_interval = 0;
     s.material.plastic_viscosity = 2.0; // settles within the run
@@ -132,11 +134,11 @@ TEST(ImplicitPressure, HydrostaticColumn3D) {
 }
 
 // A disturbed column: the same numbers, bit for bit, on 1 and 2 threads.
-TEST(ImplicitPressure, SameResultOnOneAndTwoThreads) {
-    auto run = [](int threads) {
+void expect_same_result_on_one_and_two_threads(PressureGradient gradient) {
+    auto run = [gradient](int threads) {
         tbb::global_control control(tbb::global_control::max_allowed_parallelism,
                                     static_cast<std::size_t>(threads));
-        const SolverSettings s = implicit_water(2, 0.004);
+        const SolverSettings s = implicit_water(2, 0.004, gradient);
         FlowScene<2> scene = test::dummy_tank<2>(s, 0.1, 25);
         for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
             scene.fluid.v[0][a] = 0.02 * std::sin(37.0 * static_cast<Real>(a));
@@ -160,13 +162,18 @@ TEST(ImplicitPressure, SameResultOnOneAndTwoThreads) {
     }
 }
 
+TEST(ImplicitPressure, SameResultOnOneAndTwoThreads) {
+    expect_same_result_on_one_and_two_threads(PressureGradient::symmetric);
+}
+
 // A block of a very viscous liquid (mu = 17,000 Pa s, the Cross fluid's mu_0 near rest),
 // 4 cm wide and high, against the tank's left wall, its right side free: it slumps at
 // ~rho g H^2 / mu ~ 1 mm/s. Returns the mean outward speed of its free side (the particles
 // within dx of it) at t = 0.2 s, the step held at dt.
-Real viscous_block_outward_speed(bool incremental, Real dt) {
+Real viscous_block_outward_speed(bool incremental, Real dt,
+                                 PressureGradient gradient = PressureGradient::symmetric) {
     const Real dx = 0.004;
-    SolverSettings s = implicit_water(2, dx);
+    SolverSettings s = implicit_water(2, dx, gradient);
     s.material.plastic_viscosity = 17000;
     s.incremental_pressure = incremental;
     s.acceleration_cfl = 1;
@@ -207,6 +214,35 @@ TEST(ImplicitPressure, IncrementalSplittingKeepsAViscousCreepIndependentOfTheSte
     EXPECT_GT(plain_coarse, 2 * coarse) << "the test no longer tells the splittings apart";
 }
 
+// The height, 50 ms later, of a floor-row particle of a 10-row column pushed to 0.3 dx
+// behind the floor's face.
+Real height_after_a_push_behind_the_floor(const SolverSettings& s) {
+    const Real dx = s.dx;
+    FlowScene<2> scene = test::dummy_tank<2>(s, 0.1, 10);
+    std::size_t pushed = 0;
+    for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
+        const Real x = scene.fluid.x[0][a], z = scene.fluid.x[1][a];
+        if (z < dx && std::abs(x - 0.05) < std::abs(scene.fluid.x[0][pushed] - 0.05)) {
+            pushed = a;
+        }
+    }
+    EXPECT_NEAR(scene.fluid.x[1][pushed], dx / 2, 1e-12);
+    scene.fluid.x[1][pushed] = -0.3 * dx;
+    const auto id = scene.fluid.id[pushed];
+    FlowSolver<2> solver(std::move(scene), s);
+    while (solver.time() < 0.05) {
+        solver.step();
+        const auto problem = solver.check_stability();
+        EXPECT_FALSE(problem) << problem->detail;
+        if (problem) {
+            return -dx;
+        }
+    }
+    const Particles& p = solver.fluid();
+    const auto at = std::find(p.id.begin(), p.id.end(), id) - p.id.begin();
+    return p.x[1][at];
+}
+
 // A particle pushed behind the floor's face, 0.3 dx (the lattice's rows stand dx / 2 in
 // front of it; at dx / 2 behind it the particle would lose the dummies), is back in front
 // of it within 0.05 s: the dummies press it as a flat wall would
@@ -216,27 +252,7 @@ TEST(ImplicitPressure, IncrementalSplittingKeepsAViscousCreepIndependentOfTheSte
 // in front of the face (capped at the support: still 0.07 dx behind it).
 TEST(ImplicitPressure, AParticlePushedBehindTheFloorsFaceComesBackOut) {
     const Real dx = 0.004;
-    const SolverSettings s = implicit_water(2, dx);
-    FlowScene<2> scene = test::dummy_tank<2>(s, 0.1, 10);
-    std::size_t pushed = 0;
-    for (std::size_t a = 0; a < scene.fluid.size(); ++a) {
-        const Real x = scene.fluid.x[0][a], z = scene.fluid.x[1][a];
-        if (z < dx && std::abs(x - 0.05) < std::abs(scene.fluid.x[0][pushed] - 0.05)) {
-            pushed = a;
-        }
-    }
-    ASSERT_NEAR(scene.fluid.x[1][pushed], dx / 2, 1e-12);
-    scene.fluid.x[1][pushed] = -0.3 * dx;
-    const auto id = scene.fluid.id[pushed];
-    FlowSolver<2> solver(std::move(scene), s);
-    while (solver.time() < 0.05) {
-        solver.step();
-        const auto problem = solver.check_stability();
-        ASSERT_FALSE(problem) << problem->detail;
-    }
-    const Particles& p = solver.fluid();
-    const auto at = std::find(p.id.begin(), p.id.end(), id) - p.id.begin();
-    EXPECT_GT(p.x[1][at], 0.25 * dx);
+    EXPECT_GT(height_after_a_push_behind_the_floor(implicit_water(2, dx)), 0.25 * dx);
 }
 
 // A solve held to one iteration below an unreachable tolerance fails, and at
@@ -254,6 +270,81 @@ TEST(ImplicitPressure, UnconvergedSolvesStopTheRun) {
     const auto problem = solver.check_stability();
     ASSERT_TRUE(problem);
     EXPECT_EQ(problem->reason, "implicit pressure solve failed");
+}
+
+// The corrected gradient (pressure_gradient = corrected; incompressible_pressure.hpp).
+constexpr auto corrected = PressureGradient::corrected;
+
+// The settled columns as above, with the incremental splitting the workability cases use.
+// Measured: 2D the lower half's layers within 0.5 %, the wall row 0.5 %, the top 0.3 % of
+// H; 3D 0.8 %, 0.2 %, 0.1 %.
+TEST(CorrectedPressureGradient, HydrostaticColumn2D) {
+    SolverSettings s = implicit_water(2, 0.004, corrected);
+    s.incremental_pressure = true;
+    const ColumnRun run = settle<2>(s, 0.1, 25, 2.0, 0.5);
+    EXPECT_LT(run.largest_error, 0.02);
+    EXPECT_LT(run.wall_row_error, 0.02);
+    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+}
+
+TEST(CorrectedPressureGradient, HydrostaticColumn3D) {
+    SolverSettings s = implicit_water(3, 0.008, corrected);
+    s.kernel = KernelType::wendland_c2;
+    s.incremental_pressure = true;
+    const ColumnRun run = settle<3>(s, 0.08, 12, 1.5, 0.5);
+    EXPECT_LT(run.largest_error, 0.02);
+    EXPECT_LT(run.wall_row_error, 0.02);
+    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+}
+
+// The 2D column held at dt = 8.5 ms, 1.6 h / sqrt(g H): the symmetric gradient goes
+// unstable within 0.1 s (its bound is ~0.93 h / sqrt(g H): perf/incompressible/README.md),
+// the corrected one settles. Measured: its layers within 0.3 %, the top 0.4 % of H, 236
+// steps.
+TEST(CorrectedPressureGradient, HoldsAColumnPastTheSymmetricGradientsBound) {
+    auto settings = [](PressureGradient gradient) {
+        SolverSettings s = implicit_water(2, 0.004, gradient);
+        s.incremental_pressure = true;
+        s.acceleration_cfl = 1;
+        s.velocity_cfl = 1;
+        s.dt_max = 0.0085;
+        return s;
+    };
+    {
+        const SolverSettings s = settings(PressureGradient::symmetric);
+        FlowSolver<2> solver(test::dummy_tank<2>(s, 0.1, 25), s);
+        while (solver.time() < 0.5 && !solver.check_stability().has_value()) {
+            solver.step();
+        }
+        EXPECT_TRUE(solver.check_stability().has_value())
+            << "the test no longer tells the gradients apart";
+    }
+    const ColumnRun run = settle<2>(settings(corrected), 0.1, 25, 2.0, 0.5);
+    EXPECT_LT(run.largest_error, 0.02);
+    EXPECT_LT(run.wall_row_error, 0.02);
+    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+    EXPECT_LT(run.steps, 240u);
+}
+
+// The viscous block's creep (above), incremental. Measured at dt = 0.25 / 2 ms: 98 / 91
+// um/s (the symmetric gradient: 98 / 92). Without the symmetric term at the surface: 95 /
+// 112.
+TEST(CorrectedPressureGradient, AViscousCreepDoesNotDependOnTheStep) {
+    const Real fine = viscous_block_outward_speed(true, 0.25e-3, corrected);
+    const Real coarse = viscous_block_outward_speed(true, 2e-3, corrected);
+    EXPECT_GT(fine, 0) << "the block slumps";
+    EXPECT_NEAR(coarse, fine, 0.1 * fine);
+}
+
+// The particle pushed behind the floor's face (above) comes back out: the push-out.
+// Measured 50 ms later: 0.59 dx in front of the face (without the push-out: 0.13 dx).
+TEST(CorrectedPressureGradient, AParticlePushedBehindTheFloorsFaceComesBackOut) {
+    const Real dx = 0.004;
+    EXPECT_GT(height_after_a_push_behind_the_floor(implicit_water(2, dx, corrected)), 0.25 * dx);
+}
+
+TEST(CorrectedPressureGradient, SameResultOnOneAndTwoThreads) {
+    expect_same_result_on_one_and_two_threads(corrected);
 }
 
 } // namespace
