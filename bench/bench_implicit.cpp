@@ -119,6 +119,24 @@ BENCHMARK(BM_ImplicitPressureStep)
     ->UseRealTime()
     ->MinTime(2.0);
 
+// The same with pressure_gradient = corrected (solver/incompressible_pressure.hpp).
+void BM_CorrectedPressureStep(benchmark::State& state) {
+    SolverSettings s = ecc_settings(state.range(0), true, true);
+    s.pressure_solver = PressureSolver::implicit;
+    s.pressure_gradient = PressureGradient::corrected;
+    s.incremental_pressure = true;
+    s.acceleration_cfl = 1;
+    s.dt_max = 1e-6 * static_cast<double>(state.range(1));
+    run_steps(state, s);
+}
+BENCHMARK(BM_CorrectedPressureStep)
+    ->ArgNames({"particles", "dt_us"})
+    ->Args({50000, 740})
+    ->Args({50000, 2470})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
 } // namespace
 
 BENCHMARK_MAIN();

@@ -233,50 +233,67 @@ private:
     acceleration_of(const Particles& p, std::size_t a, const NeighbourList<D>& fluid,
                     const PressureWalls<D>& walls, const Kernel& w, const PressureSolveSettings& s,
                     Gradient&& gradient, Ghost&& ghost) {
+        if (s.corrected_gradient) {
+            return corrected_acceleration_of(p, a, fluid, walls, w, s, gradient, ghost);
+        }
         const BoundaryParticles& wall = walls.walls;
-        const Real rho0 = s.rho0;
         std::array<Real, D> xa;
         for (int d = 0; d < D; ++d) {
             xa[d] = p.x[d][a];
         }
         const Real own = p.p[a] / (p.rho[a] * p.rho[a]);
-        Vector symmetric = Vector::Zero(), difference = Vector::Zero(), imbalance = Vector::Zero();
-        Matrix moment = Matrix::Zero();
-        auto add = [&](const Vector& g, const std::array<Real, D>& r, Real volume, Real mass,
-                       Real pressure, Real rho_b) {
-            symmetric += mass * (own + pressure / (rho_b * rho_b)) * g;
-            if (!s.corrected_gradient) {
-                return;
-            }
-            const Vector rv = Eigen::Map<const Vector>(r.data());
-            difference += volume * (pressure - p.p[a]) * g;
-            imbalance += volume * g;
-            moment -= volume * g * rv.transpose();
-        };
+        std::array<Real, D> acceleration{};
         for (std::size_t e = fluid.start(a); e != fluid.start(a + 1); ++e) {
             const ParticleIndex b = fluid.indices()[e];
+            const Real term = p.mass[b] * (own + p.p[b] / (p.rho[b] * p.rho[b]));
             const std::array<Real, D> g = gradient(e, xa, b);
-            std::array<Real, D> r{};
-            if (s.corrected_gradient) {
-                r = separation(fluid, e, xa, p.x, b).first;
+            for (int d = 0; d < D; ++d) {
+                acceleration[d] -= term * g[d];
             }
-            add(Eigen::Map<const Vector>(g.data()), r, p.mass[b] / p.rho[b], p.mass[b], p.p[b],
-                p.rho[b]);
         }
         const auto& dummies = walls.dummies;
         for (std::size_t e = dummies.start(a); e != dummies.start(a + 1); ++e) {
             const ParticleIndex k = dummies.indices()[e];
             const auto [r, r2] = separation(dummies, e, xa, wall.x, k);
-            const Real mass = wall.acting[k] * walls.dummy_mass;
-            const Vector g = w.gradient_factor(std::sqrt(r2)) * Eigen::Map<const Vector>(r.data());
-            add(g, r, mass / rho0, mass, std::max(Real(0), ghost(k, r)), rho0);
-        }
-        std::array<Real, D> acceleration;
-        if (!s.corrected_gradient) {
+            const Real term = wall.acting[k] * walls.dummy_mass *
+                              (own + std::max(Real(0), ghost(k, r)) / (s.rho0 * s.rho0)) *
+                              w.gradient_factor(std::sqrt(r2));
             for (int d = 0; d < D; ++d) {
-                acceleration[d] = -symmetric(d);
+                acceleration[d] -= term * r[d];
             }
-            return acceleration;
+        }
+        return acceleration;
+    }
+    // The same with the corrected gradient (above).
+    template <class Kernel, class Gradient, class Ghost>
+    static std::array<Real, D>
+    corrected_acceleration_of(const Particles& p, std::size_t a, const NeighbourList<D>& fluid,
+                              const PressureWalls<D>& walls, const Kernel& w,
+                              const PressureSolveSettings& s, Gradient&& gradient, Ghost&& ghost) {
+        const BoundaryParticles& wall = walls.walls;
+        std::array<Real, D> xa;
+        for (int d = 0; d < D; ++d) {
+            xa[d] = p.x[d][a];
+        }
+        Vector difference = Vector::Zero(), imbalance = Vector::Zero();
+        Matrix moment = Matrix::Zero();
+        auto add = [&](const Vector& g, const std::array<Real, D>& r, Real volume, Real pressure) {
+            difference += volume * (pressure - p.p[a]) * g;
+            imbalance += volume * g;
+            moment -= volume * g * Eigen::Map<const Vector>(r.data()).transpose();
+        };
+        for (std::size_t e = fluid.start(a); e != fluid.start(a + 1); ++e) {
+            const ParticleIndex b = fluid.indices()[e];
+            const std::array<Real, D> g = gradient(e, xa, b);
+            add(Eigen::Map<const Vector>(g.data()), separation(fluid, e, xa, p.x, b).first,
+                p.mass[b] / p.rho[b], p.p[b]);
+        }
+        const auto& dummies = walls.dummies;
+        for (std::size_t e = dummies.start(a); e != dummies.start(a + 1); ++e) {
+            const ParticleIndex k = dummies.indices()[e];
+            const auto [r, r2] = separation(dummies, e, xa, wall.x, k);
+            const Vector g = w.gradient_factor(std::sqrt(r2)) * Eigen::Map<const Vector>(r.data());
+            add(g, r, wall.acting[k] * walls.dummy_mass / s.rho0, std::max(Real(0), ghost(k, r)));
         }
         // M's conditioning tells a full stencil (1) from the free surface's (~0.5).
         const Matrix m = 0.5 * (moment + moment.transpose());
@@ -288,6 +305,7 @@ private:
                                           (inner_conditioning - surface_conditioning),
                                       Real(0), Real(1));
         const Vector consistent = inner > 0 ? Vector(m.inverse() * difference) : difference;
+        std::array<Real, D> acceleration;
         for (int d = 0; d < D; ++d) {
             const Real corrected = consistent(d) + restoring_weight * 2 * p.p[a] * imbalance(d);
             const Real surface = difference(d) + 2 * p.p[a] * imbalance(d);
