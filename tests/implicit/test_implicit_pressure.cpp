@@ -276,8 +276,8 @@ TEST(ImplicitPressure, UnconvergedSolvesStopTheRun) {
 constexpr auto corrected = PressureGradient::corrected;
 
 // The settled columns as above, with the incremental splitting the workability cases use.
-// Measured: 2D the lower half's layers within 0.5 %, the wall row 0.5 %, the top 0.3 % of
-// H; 3D 0.8 %, 0.2 %, 0.1 %.
+// Measured: 2D the lower half's layers within 0.5 %, the wall row 0.5 %, the top 0.2 % of
+// H; 3D 1.6 %, 1.0 %, 0.1 %.
 TEST(CorrectedPressureGradient, HydrostaticColumn2D) {
     SolverSettings s = implicit_water(2, 0.004, corrected);
     s.incremental_pressure = true;
@@ -337,7 +337,8 @@ TEST(CorrectedPressureGradient, AViscousCreepDoesNotDependOnTheStep) {
 }
 
 // The particle pushed behind the floor's face (above) comes back out: the push-out.
-// Measured 50 ms later: 0.59 dx in front of the face (without the push-out: 0.13 dx).
+// Measured 50 ms later: 0.59 dx in front of the face (without the push-out or the
+// surface's term: 0.13 dx).
 TEST(CorrectedPressureGradient, AParticlePushedBehindTheFloorsFaceComesBackOut) {
     const Real dx = 0.004;
     EXPECT_GT(height_after_a_push_behind_the_floor(implicit_water(2, dx, corrected)), 0.25 * dx);
