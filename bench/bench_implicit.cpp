@@ -103,13 +103,19 @@ BENCHMARK(BM_ImplicitStep)
     ->UseRealTime()
     ->MinTime(2.0);
 
-void BM_ImplicitPressureStep(benchmark::State& state) {
+// The implicit pressure step, dt forced to range(1) us.
+void run_pressure_steps(benchmark::State& state, PressureGradient gradient) {
     SolverSettings s = ecc_settings(state.range(0), true, true);
     s.pressure_solver = PressureSolver::implicit;
+    s.pressure_gradient = gradient;
     s.incremental_pressure = true;
     s.acceleration_cfl = 1; // dt_max sets the step
     s.dt_max = 1e-6 * static_cast<double>(state.range(1));
     run_steps(state, s);
+}
+
+void BM_ImplicitPressureStep(benchmark::State& state) {
+    run_pressure_steps(state, PressureGradient::symmetric);
 }
 BENCHMARK(BM_ImplicitPressureStep)
     ->ArgNames({"particles", "dt_us"})
@@ -121,13 +127,7 @@ BENCHMARK(BM_ImplicitPressureStep)
 
 // The same with pressure_gradient = corrected (solver/incompressible_pressure.hpp).
 void BM_CorrectedPressureStep(benchmark::State& state) {
-    SolverSettings s = ecc_settings(state.range(0), true, true);
-    s.pressure_solver = PressureSolver::implicit;
-    s.pressure_gradient = PressureGradient::corrected;
-    s.incremental_pressure = true;
-    s.acceleration_cfl = 1;
-    s.dt_max = 1e-6 * static_cast<double>(state.range(1));
-    run_steps(state, s);
+    run_pressure_steps(state, PressureGradient::corrected);
 }
 BENCHMARK(BM_CorrectedPressureStep)
     ->ArgNames({"particles", "dt_us"})

@@ -275,26 +275,28 @@ TEST(ImplicitPressure, UnconvergedSolvesStopTheRun) {
 // The corrected gradient (pressure_gradient = corrected; incompressible_pressure.hpp).
 constexpr auto corrected = PressureGradient::corrected;
 
+// The bounds for a settled column: the layers within 2 % of rho0 g (H - z), the
+// volume within 0.5 %.
+void expect_settled(const ColumnRun& run) {
+    EXPECT_LT(run.largest_error, 0.02);
+    EXPECT_LT(run.wall_row_error, 0.02);
+    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+}
+
 // The settled columns as above, with the incremental splitting the workability cases use.
 // Measured: 2D the lower half's layers within 0.5 %, the wall row 0.5 %, the top 0.2 % of
 // H; 3D 1.6 %, 1.0 %, 0.1 %.
 TEST(CorrectedPressureGradient, HydrostaticColumn2D) {
     SolverSettings s = implicit_water(2, 0.004, corrected);
     s.incremental_pressure = true;
-    const ColumnRun run = settle<2>(s, 0.1, 25, 2.0, 0.5);
-    EXPECT_LT(run.largest_error, 0.02);
-    EXPECT_LT(run.wall_row_error, 0.02);
-    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+    expect_settled(settle<2>(s, 0.1, 25, 2.0, 0.5));
 }
 
 TEST(CorrectedPressureGradient, HydrostaticColumn3D) {
     SolverSettings s = implicit_water(3, 0.008, corrected);
     s.kernel = KernelType::wendland_c2;
     s.incremental_pressure = true;
-    const ColumnRun run = settle<3>(s, 0.08, 12, 1.5, 0.5);
-    EXPECT_LT(run.largest_error, 0.02);
-    EXPECT_LT(run.wall_row_error, 0.02);
-    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+    expect_settled(settle<3>(s, 0.08, 12, 1.5, 0.5));
 }
 
 // The 2D column held at dt = 8.5 ms, 1.6 h / sqrt(g H): the symmetric gradient goes
@@ -320,9 +322,7 @@ TEST(CorrectedPressureGradient, HoldsAColumnPastTheSymmetricGradientsBound) {
             << "the test no longer tells the gradients apart";
     }
     const ColumnRun run = settle<2>(settings(corrected), 0.1, 25, 2.0, 0.5);
-    EXPECT_LT(run.largest_error, 0.02);
-    EXPECT_LT(run.wall_row_error, 0.02);
-    EXPECT_LT(run.height_change, 0.005) << "the volume drifts";
+    expect_settled(run);
     EXPECT_LT(run.steps, 240u);
 }
 
