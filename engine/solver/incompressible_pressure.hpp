@@ -313,29 +313,24 @@ private:
         }
         return acceleration;
     }
-    // The push-out's part of p_ak - p_a (above) for a corrected-gradient solve, r = x_a - x_k.
+    // The push-out's part of p_ak - p_a (above), r = x_a - x_k.
     Real escape_shift(std::size_t a, const std::array<Real, D>& r, const BoundaryParticles& wall,
-                      Real rho0, Real dt, const PressureSolveSettings& s) const {
-        if (!s.corrected_gradient) {
-            return 0;
-        }
-        const Real escape =
-            escape_rate * std::max(Real(0), escape_band * s.spacing - face_distance_[a]) / dt;
-        if (escape == 0) {
+                      Real rho0, Real dt) const {
+        if (escape_speed_[a] == 0) {
             return 0;
         }
         Real along = 0;
         for (int d = 0; d < D; ++d) {
             along += r[d] * wall.normal[d][nearest_dummy_[a]];
         }
-        return rho0 * escape * along / dt;
+        return rho0 * escape_speed_[a] * along / dt;
     }
 
     const NeighbourList<D>* list_ = nullptr;      // the fluid's, for row()
     std::array<AlignedVector<Real>, D> gradient_; // per fluid-list entry: g_ab
     AlignedVector<Real> coupling_;                // per entry: c_ab
     AlignedVector<Real> diagonal_, rhs_, summation_;
-    AlignedVector<Real> face_distance_;           // f_a, for the push-out
+    AlignedVector<Real> escape_speed_;            // the push-out's; 0 with the symmetric gradient
     std::vector<ParticleIndex> nearest_dummy_;    // the first-layer dummy f_a is measured to
     std::array<AlignedVector<Real>, D> velocity_; // v^(n+1), while the gradient reads v*
     ConjugateGradient<1> conjugate_gradient_;
@@ -353,7 +348,7 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
         velocity_[d].resize(n);
     }
     coupling_.resize(fluid.entry_count());
-    for (auto* field : {&diagonal_, &rhs_, &summation_, &face_distance_}) {
+    for (auto* field : {&diagonal_, &rhs_, &summation_, &escape_speed_}) {
         field->resize(n);
     }
     nearest_dummy_.assign(n, 0);
@@ -409,7 +404,10 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
         const Real deficit = std::max(Real(0), rho0 * s.kernel_sum - density);
         const Real pressed = rho0 * s.wall_compression.at(face_distance);
         summation_[a] = (density + std::min(wall_density, deficit + pressed)) / s.kernel_sum;
-        face_distance_[a] = face_distance;
+        escape_speed_[a] =
+            s.corrected_gradient
+                ? escape_rate * std::max(Real(0), escape_band * s.spacing - face_distance) / dt
+                : Real(0);
     });
     parallel(n, [&](std::size_t a) { p.rho[a] = std::max(rho0, summation_[a]); });
 
@@ -454,7 +452,7 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
             }
             // c_ak (p_a - p_ak) = -c_ak shift: + c_ak shift on the right.
             ghost_term += c * (ghost_shift(p, a, wall, k, r, body_force, rho0, dt) +
-                               escape_shift(a, r, wall, rho0, dt, s));
+                               escape_shift(a, r, wall, rho0, dt));
         }
         const Real bulk = p.mass[a] / rho0 * s.laplacian_sum;
         const Real missing = bulk - fluid_sum - wall_sum;
@@ -507,7 +505,7 @@ PressureSolveResult IncompressiblePressure<D>::solve(Particles& p, const Neighbo
             },
             [&](ParticleIndex k, const std::array<Real, D>& r) {
                 return p.p[a] + ghost_shift(p, a, wall, k, r, body_force, rho0, dt) +
-                       escape_shift(a, r, wall, rho0, dt, s);
+                       escape_shift(a, r, wall, rho0, dt);
             });
         for (int d = 0; d < D; ++d) {
             velocity_[d][a] = p.v[d][a] + dt * acceleration[d];
