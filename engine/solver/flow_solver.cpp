@@ -435,6 +435,17 @@ void FlowSolver<D>::evaluate() {
     }
 }
 
+// The step's dt shortened so that the run lands on t_end: the last step takes what is left,
+// and if less than two steps are left, the two share it (no sliver of a step at the end).
+template <int D>
+Real FlowSolver<D>::towards_end(Real dt) const {
+    const Real left = settings_.t_end - time_;
+    if (left <= 0 || left >= 2 * dt) {
+        return dt;
+    }
+    return left <= dt ? left : Real(0.5) * left;
+}
+
 template <int D>
 TimeStep FlowSolver<D>::evaluation_time_step() const {
     const Particles& p = scene_.fluid;
@@ -604,6 +615,7 @@ void FlowSolver<D>::step_weakly_compressible() {
             dt_ = first.dt;
             limited_by_ = first.limited_by;
         }
+        dt_ = towards_end(dt_);
         // The start of the step; v_start still holds v^(n-1) for the warm start.
         const Real extrapolation = implicit && previous_dt_ > 0 ? 0.5 * dt_ / previous_dt_ : 0;
         parallel_over(p.size(), [&](std::size_t a) {
@@ -715,7 +727,7 @@ void FlowSolver<D>::step_incompressible() {
     {
         ScopedPhase timed(phase_times_, Phase::integration);
         const TimeStep next = evaluation_time_step();
-        dt_ = next.dt;
+        dt_ = towards_end(next.dt);
         limited_by_ = next.limited_by;
         parallel_over(p.size(), [&](std::size_t a) {
             for (int d = 0; d < D; ++d) {

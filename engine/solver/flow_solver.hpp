@@ -129,6 +129,7 @@ private:
     void build_wall_neighbour_list(); // from the grids' last builds
     void move_walls_to_time(Real t);
     TimeStep evaluation_time_step() const;
+    Real towards_end(Real dt) const;
     void update_pressure();
     void step_weakly_compressible();
     void step_incompressible();

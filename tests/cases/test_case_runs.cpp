@@ -54,7 +54,7 @@ TEST_P(CaseRunTest, RunsEndToEnd) {
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json summary = test::read_json(out / "summary.json");
     EXPECT_EQ(summary["status"], "ok");
-    EXPECT_NEAR(summary["simulated_time_s"].get<double>(), 0.01, 1e-3);
+    EXPECT_NEAR(summary["simulated_time_s"].get<double>(), 0.01, 1e-15); // lands on t_end
     const auto monitors = test::read_monitors(out / "monitors.csv");
     for (const std::string& column : run.columns) {
         ASSERT_TRUE(monitors.count(column)) << column;

@@ -167,6 +167,26 @@ TEST(FlowSolver, SameResultOnOneAndTwoThreadsWithDummyWalls) {
     }
 }
 
+// The last steps land on t_end: the last takes what is left, and the one before shares
+// the rest with it when less than two steps were left, so neither is a sliver.
+TEST(FlowSolver, TheLastStepsLandOnTheEndTime) {
+    SolverSettings s = water(2, 0.005);
+    s.t_end = 0.01;
+    FlowSolver<2> solver(free_blob(s), s);
+    std::vector<Real> steps;
+    while (solver.time() < s.t_end * (1 - 1e-12)) { // as run/flow_run.cpp
+        const Real before = solver.time();
+        solver.step();
+        steps.push_back(solver.time() - before);
+    }
+    ASSERT_GE(steps.size(), 10u);
+    EXPECT_NEAR(solver.time(), s.t_end, 1e-15);
+    const Real full = steps[steps.size() - 3]; // the last step the end did not shorten
+    EXPECT_GE(steps.back(), 0.4 * full);
+    EXPECT_GE(steps[steps.size() - 2], 0.4 * full);
+    EXPECT_LE(steps.back() + steps[steps.size() - 2], 2.1 * full);
+}
+
 TEST(StabilityCheck, NamesTheFirstBadParticle) {
     const Real dx = 0.01;
     Particles p(2);
