@@ -103,7 +103,7 @@ void run_casting(RunContext& context) {
 
 CaseDefinition casting_case(const CastingCaseDefaults& d) {
     auto parameters = [d] {
-        SolverDefaults solver = default_solver_settings(d.dimension);
+        SolverDefaults solver = with_large_time_step(default_solver_settings(d.dimension));
         solver.t_end = 20;
         solver.output_interval = d.output_interval;
         FibreDefaults fibres = default_fibre_parameters(d.dimension);

@@ -22,7 +22,7 @@ namespace ecc {
 namespace {
 
 ParameterSchema vfunnel_parameters() {
-    SolverDefaults solver = default_solver_settings(3);
+    SolverDefaults solver = with_large_time_step(default_solver_settings(3));
     solver.t_end = 12.5;
     solver.output_interval = 0.1;
     ParameterSchema s = workability_schema(solver, default_fibre_parameters(3));

@@ -31,6 +31,17 @@ ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefa
     return s;
 }
 
+SolverDefaults with_large_time_step(SolverDefaults solver) {
+    // Measured against the default (perf/incompressible/README.md, "The larger step of the
+    // gated cases"): the U-box's H within 2.7 % to 2 s, the V-funnel holding alike, the
+    // beam's mould filling up to 4 % faster. The cones keep the default: their fill,
+    // pressed into the rim of a cone lifted at 0.1 m/s, leaves the plate at 6 m/s by
+    // 0.08 s in slump-2d with it (the symmetric gradient at 0.1 stops there too).
+    solver.pressure_gradient = "corrected";
+    solver.acceleration_cfl = 0.1;
+    return solver;
+}
+
 void add_release_parameters(ParameterSchema& s, const std::string& part,
                             const std::string& how_it_moves) {
     s.real(part + "_removal_time", 0.0, "s", "when the " + part + " is taken away", 0.0, 1e4)

@@ -20,6 +20,11 @@ namespace ecc {
 // flow_stop_duration.
 ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefaults& fibres);
 
+// The defaults of the cases whose gate or lid goes at once (the U-box, the V-funnel, the
+// castings): the implicit step with the corrected gradient at acceleration_cfl = 0.1, 3.3
+// times the default's dt.
+SolverDefaults with_large_time_step(SolverDefaults solver);
+
 // <part>_removal_time (s) and <part>_speed (m/s, 0: removed instantly) of a lid or gate.
 void add_release_parameters(ParameterSchema& schema, const std::string& part,
                             const std::string& how_it_moves);

@@ -91,7 +91,7 @@ void add_solver_parameters(ParameterSchema& s, const SolverDefaults& d) {
                 "of its absolute-pressure term and a push-out at the walls (larger dt)")
         .real("velocity_cfl", 0.4, "", "implicit pressure: dt <= velocity_cfl h / max|v|", 0.01,
               1.0)
-        .real("acceleration_cfl", 0.03, "",
+        .real("acceleration_cfl", d.acceleration_cfl, "",
               "implicit pressure: dt <= acceleration_cfl sqrt(h / max|a|)", 0.001, 1.0)
         .real("dt_max", 0.005, "s", "implicit pressure: the largest time step", 1e-7, 1.0)
         .real("pressure_tolerance", 1e-3, "",

@@ -66,6 +66,7 @@ struct SolverDefaults {
     std::string pressure_solver = "weakly_compressible"; // or "implicit"
     std::string pressure_splitting = "plain";            // or "incremental"
     std::string pressure_gradient = "symmetric";         // or "corrected"
+    Real acceleration_cfl = 0.03;
 };
 
 SolverDefaults default_solver_settings(int dimension);
