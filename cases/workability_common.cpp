@@ -15,12 +15,14 @@ ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefa
     ecc_solver.viscosity_solver = "implicit";
     ecc_solver.viscous_form = "pair";
     // The implicit incompressible pressure by default (incompressible.md), with the
-    // incremental splitting: dt 0.74 ms at rest in the U-box against the acoustic 68-82 us.
-    // Its agreement (perf/incompressible/README.md, "The default"): the U-box's H within
-    // 1.3 % of the weakly compressible step's at 0.5 s; slump-2d within 1 % of it at
-    // dx = 4 mm, and 1.7 % short of the plastic heap at its default dx; a viscous current
-    // within 4 % of Huppert's law (tests/verification/test_viscous_current.cpp). It misses
-    // slump-mini-2d: 7.3 % less spread than the weakly compressible step.
+    // incremental splitting; the symmetric gradient at acceleration_cfl 0.03 unless the case
+    // takes with_large_time_step (below). At 0.03: dt 0.74 ms at rest in the U-box against
+    // the acoustic 68-82 us. Its agreement (perf/incompressible/README.md, "The default"):
+    // the U-box's H within 1.3 % of the weakly compressible step's at 0.5 s; slump-2d
+    // within 1 % of it at dx = 4 mm, and 1.7 % short of the plastic heap at its default
+    // dx; a viscous current within 4 % of Huppert's law
+    // (tests/verification/test_viscous_current.cpp). It misses slump-mini-2d: 7.3 % less
+    // spread than the weakly compressible step.
     ecc_solver.pressure_solver = "implicit";
     ecc_solver.pressure_splitting = "incremental";
     ParameterSchema s;
@@ -32,11 +34,13 @@ ParameterSchema workability_schema(const SolverDefaults& solver, const FibreDefa
 }
 
 SolverDefaults with_large_time_step(SolverDefaults solver) {
-    // Measured against the default (perf/incompressible/README.md, "The larger step of the
-    // gated cases"): the U-box's H within 2.7 % to 2 s, the V-funnel holding alike, the
-    // beam's mould filling up to 4 % faster. The cones keep the default: their fill,
-    // pressed into the rim of a cone lifted at 0.1 m/s, leaves the plate at 6 m/s by
-    // 0.08 s in slump-2d with it (the symmetric gradient at 0.1 stops there too).
+    // Measured against the symmetric gradient at 0.03 (perf/incompressible/README.md, "The
+    // larger step of the gated cases"): the U-box's H 3.4 % lower at 0.5 s and 0.5 % at
+    // 2 s (2.1 % below the weakly compressible step's at 0.5 s), the V-funnel holding
+    // alike, the beam's mould filling up to 4 % faster. The cones keep the symmetric
+    // gradient at 0.03: with a cone lifted at 0.1 m/s, slump-2d's fill leaves the plate
+    // under the rim at 6 m/s by 0.08 s at 0.1 (the symmetric gradient at 0.1 stops there
+    // too).
     solver.pressure_gradient = "corrected";
     solver.acceleration_cfl = 0.1;
     return solver;
